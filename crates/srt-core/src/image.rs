@@ -1,0 +1,224 @@
+//! The framebuffer and its files: PNG (8-bit RGB or RGBA, linear or sRGB), PFM and PPM.
+//! Every file is written to a temporary name beside the target and renamed into place, so a
+//! failed write never leaves a half-written image under the real name.
+//!
+//! ```no_run
+//! use srt_core::image::{Image, PngOptions};
+//! let img = Image::new(2, 2, [1.0, 0.0, 0.0, 1.0]);
+//! img.write_png("red.png".as_ref(), PngOptions::default()).unwrap();
+//! ```
+
+use std::fs;
+use std::io::{self, BufWriter, Write};
+use std::path::{Path, PathBuf};
+
+/// Linear RGBA floats, row 0 at the top.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Image {
+    width: u32,
+    height: u32,
+    pixels: Vec<[f32; 4]>,
+}
+
+/// How PNG output encodes the values.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PngOptions {
+    /// Write RGBA instead of RGB.
+    pub alpha: bool,
+    /// Encode with the sRGB transfer curve instead of writing the values as they are.
+    pub srgb: bool,
+}
+
+impl Image {
+    /// An image filled with one colour.
+    pub fn new(width: u32, height: u32, fill: [f32; 4]) -> Self {
+        Self { width, height, pixels: vec![fill; width as usize * height as usize] }
+    }
+
+    /// Width in pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height in pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// All pixels, row by row from the top.
+    pub fn pixels(&self) -> &[[f32; 4]] {
+        &self.pixels
+    }
+
+    /// The pixel at column `x`, row `y` (row 0 at the top).
+    pub fn pixel(&self, x: u32, y: u32) -> [f32; 4] {
+        self.pixels[y as usize * self.width as usize + x as usize]
+    }
+
+    /// Sets one pixel.
+    pub fn set_pixel(&mut self, x: u32, y: u32, value: [f32; 4]) {
+        self.pixels[y as usize * self.width as usize + x as usize] = value;
+    }
+
+    /// 8-bit RGBA, clamped, optionally sRGB encoded (alpha is never encoded).
+    pub fn to_rgba8(&self, srgb: bool) -> Vec<u8> {
+        let mut out = Vec::with_capacity(self.pixels.len() * 4);
+        for p in &self.pixels {
+            for (c, &v) in p.iter().enumerate() {
+                let v = if srgb && c < 3 { srgb_encode(v) } else { v };
+                out.push(quantize(v));
+            }
+        }
+        out
+    }
+
+    /// The PNG file's bytes.
+    pub fn encode_png(&self, options: PngOptions) -> io::Result<Vec<u8>> {
+        let mut bytes = Vec::new();
+        self.write_png_to(&mut bytes, options)?;
+        Ok(bytes)
+    }
+
+    fn write_png_to(&self, w: impl Write, options: PngOptions) -> io::Result<()> {
+        let mut enc = png::Encoder::new(w, self.width, self.height);
+        enc.set_color(if options.alpha { png::ColorType::Rgba } else { png::ColorType::Rgb });
+        enc.set_depth(png::BitDepth::Eight);
+        if options.srgb {
+            enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
+        }
+        let mut writer = enc.write_header().map_err(io::Error::other)?;
+        let rgba = self.to_rgba8(options.srgb);
+        let data: Vec<u8> = if options.alpha {
+            rgba
+        } else {
+            rgba.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect()
+        };
+        writer.write_image_data(&data).map_err(io::Error::other)?;
+        writer.finish().map_err(io::Error::other)
+    }
+
+    /// Writes a PNG file (atomically).
+    pub fn write_png(&self, path: &Path, options: PngOptions) -> io::Result<()> {
+        write_atomically(path, |w| self.write_png_to(w, options))
+    }
+
+    /// Writes a binary PPM (P6, 8-bit RGB as the values are) file (atomically).
+    pub fn write_ppm(&self, path: &Path) -> io::Result<()> {
+        write_atomically(path, |w| {
+            write!(w, "P6\n{} {}\n255\n", self.width, self.height)?;
+            let rgba = self.to_rgba8(false);
+            let rgb: Vec<u8> = rgba.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
+            w.write_all(&rgb)
+        })
+    }
+
+    /// Writes a PFM file (linear float RGB, little-endian, rows bottom to top), atomically.
+    pub fn write_pfm(&self, path: &Path) -> io::Result<()> {
+        write_atomically(path, |w| {
+            write!(w, "PF\n{} {}\n-1.0\n", self.width, self.height)?;
+            for y in (0..self.height).rev() {
+                for x in 0..self.width {
+                    for v in &self.pixel(x, y)[..3] {
+                        w.write_all(&v.to_le_bytes())?;
+                    }
+                }
+            }
+            Ok(())
+        })
+    }
+
+    /// Writes by extension: `.png` (with `options`), `.ppm`, or `.pfm`.
+    pub fn save(&self, path: &Path, options: PngOptions) -> io::Result<()> {
+        let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+        match ext.as_deref() {
+            Some("png") => self.write_png(path, options),
+            Some("ppm") => self.write_ppm(path),
+            Some("pfm") => self.write_pfm(path),
+            _ => Err(io::Error::new(
+                io::ErrorKind::InvalidInput,
+                format!("{}: unknown image type (use .png, .ppm or .pfm)", path.display()),
+            )),
+        }
+    }
+}
+
+/// Clamps to [0, 1] and rounds to 8 bits.
+#[inline]
+pub fn quantize(v: f32) -> u8 {
+    (v.clamp(0.0, 1.0) * 255.0).round() as u8
+}
+
+/// The sRGB transfer function of a linear value.
+#[inline]
+pub fn srgb_encode(v: f32) -> f32 {
+    let v = v.clamp(0.0, 1.0);
+    if v <= 0.003_130_8 {
+        12.92 * v
+    } else {
+        1.055 * v.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// Writes through `write` into a temporary file beside `path`, then renames it onto `path`.
+/// On any error the temporary file is removed and `path` is untouched.
+pub fn write_atomically(path: &Path, write: impl FnOnce(&mut BufWriter<fs::File>) -> io::Result<()>) -> io::Result<()> {
+    let tmp = temporary_name(path);
+    let result = (|| {
+        let mut w = BufWriter::new(fs::File::create(&tmp)?);
+        write(&mut w)?;
+        w.flush()?;
+        w.get_ref().sync_all()?;
+        drop(w);
+        fs::rename(&tmp, path)
+    })();
+    if result.is_err() {
+        let _ = fs::remove_file(&tmp);
+    }
+    result
+}
+
+fn temporary_name(path: &Path) -> PathBuf {
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn quantize_and_srgb() {
+        assert_eq!(quantize(-1.0), 0);
+        assert_eq!(quantize(2.0), 255);
+        assert_eq!(quantize(0.5), 128);
+        assert!((srgb_encode(0.5) - 0.7354).abs() < 1e-3);
+    }
+
+    #[test]
+    fn png_round_trip_header_and_atomic_write() {
+        let dir = std::env::temp_dir().join(format!("srt-image-test-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let img = Image::new(3, 2, [0.25, 0.5, 1.0, 0.5]);
+        let path = dir.join("a.png");
+        img.write_png(&path, PngOptions { alpha: true, srgb: false }).unwrap();
+        let bytes = fs::read(&path).unwrap();
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+        let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+        let mut reader = decoder.read_info().unwrap();
+        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        assert_eq!((info.width, info.height, info.color_type), (3, 2, png::ColorType::Rgba));
+        assert_eq!(&buf[..4], &[64, 128, 255, 128]);
+        // A failed write (into a directory that does not exist) leaves nothing behind.
+        let bad = dir.join("missing").join("b.png");
+        assert!(img.write_png(&bad, PngOptions::default()).is_err());
+        assert!(!bad.exists());
+        // An existing file is replaced whole.
+        img.write_pfm(&dir.join("a.pfm")).unwrap();
+        let pfm = fs::read(dir.join("a.pfm")).unwrap();
+        assert_eq!(pfm.len(), b"PF\n3 2\n-1.0\n".len() + 3 * 2 * 3 * 4);
+        let leftovers: Vec<_> = fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().ends_with(".tmp")).collect();
+        assert!(leftovers.is_empty());
+        fs::remove_dir_all(&dir).unwrap();
+    }
+}

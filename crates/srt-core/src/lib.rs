@@ -1,0 +1,32 @@
+//! SRT core: geometry, shapes, the BVH, the Whitted renderer and image output.
+//!
+//! Build a [`scene::Scene`] (usually through `srt_api::Context`), then
+//! [`render::render`] it into an [`image::Image`] and write that to a file.
+//!
+//! ```
+//! use srt_core::math::{Transform, Vec3};
+//! use srt_core::material::Material;
+//! use srt_core::render::{render, RenderSettings};
+//! use srt_core::scene::{Scene, SceneParts};
+//! use srt_core::shape::{Shape, Sphere};
+//!
+//! let mut parts = SceneParts::default();
+//! let m = parts.add_material(Material::default());
+//! let sphere = Sphere::new(&Transform::IDENTITY, Vec3::new(0.0, 0.0, -5.0), 1.0).unwrap();
+//! parts.add_shape(Shape::Sphere(sphere), m);
+//! let out = render(&Scene::new(parts), &RenderSettings { width: 32, height: 24, ..Default::default() }).unwrap();
+//! let centre = out.image.pixel(16, 12);
+//! assert!(centre[0] > 0.5); // lit by GL's default light 0
+//! ```
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+pub mod accel;
+pub mod camera;
+pub mod image;
+pub mod light;
+pub mod material;
+pub mod math;
+pub mod render;
+pub mod scene;
+pub mod shape;

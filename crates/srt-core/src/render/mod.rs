@@ -1,0 +1,237 @@
+//! Rendering a [`Scene`] into an [`Image`]: tiles in parallel with rayon, each pixel a pure
+//! function of the scene, the settings and its position, so the bytes do not depend on the
+//! thread count or on the order in which tiles finish.
+//!
+//! ```
+//! use srt_core::render::{render, RenderSettings};
+//! use srt_core::scene::{Scene, SceneParts};
+//! let scene = Scene::new(SceneParts::default());
+//! let out = render(&scene, &RenderSettings { width: 8, height: 4, ..RenderSettings::default() }).unwrap();
+//! assert_eq!(out.image.width(), 8);
+//! ```
+
+mod sampler;
+mod whitted;
+
+pub use sampler::{hash3, Sampling};
+pub use whitted::{fresnel_dielectric, reflect, refract, RayCounts, Tracer};
+
+use crate::image::Image;
+use crate::math::{Real, Rgba, Vec4};
+use crate::scene::Scene;
+use rayon::prelude::*;
+use std::time::{Duration, Instant};
+
+/// How to render: image size, sampling, recursion and threads.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RenderSettings {
+    /// Image width in pixels.
+    pub width: u32,
+    /// Image height in pixels.
+    pub height: u32,
+    /// How pixels are sampled.
+    pub sampling: Sampling,
+    /// Depth limit; primary rays are depth 1 (the original SRT's default is 6).
+    pub max_depth: u32,
+    /// A child ray whose weight along the path falls below this is not traced (POV-Ray's
+    /// `adc_bailout`, 1/255); 0 traces every child.
+    pub cutoff: Real,
+    /// Worker threads; 0 means one per core.
+    pub threads: usize,
+    /// Tile edge in pixels.
+    pub tile_size: u32,
+}
+
+impl Default for RenderSettings {
+    fn default() -> Self {
+        Self {
+            width: 800,
+            height: 600,
+            sampling: Sampling::Single,
+            max_depth: 6,
+            cutoff: 1.0 / 255.0,
+            threads: 0,
+            tile_size: 16,
+        }
+    }
+}
+
+/// Why a render could not start.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum RenderError {
+    /// The image is empty or too large to hold.
+    BadSize(u32, u32),
+    /// The camera's pose or lens is singular.
+    SingularCamera,
+    /// The thread pool could not be made.
+    Threads(String),
+}
+
+impl std::fmt::Display for RenderError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            RenderError::BadSize(w, h) => write!(f, "image size {w}x{h} is not renderable"),
+            RenderError::SingularCamera => f.write_str("the camera's pose or lens is singular"),
+            RenderError::Threads(e) => write!(f, "cannot start worker threads: {e}"),
+        }
+    }
+}
+
+impl std::error::Error for RenderError {}
+
+/// A finished rectangle of the image, handed to the observer as soon as it is done.
+#[derive(Clone, Debug)]
+pub struct Tile {
+    /// Left column.
+    pub x: u32,
+    /// Top row.
+    pub y: u32,
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
+    /// The pixels, row by row from the top, clamped to [0, 1].
+    pub pixels: Vec<[f32; 4]>,
+    /// The rays this tile traced.
+    pub rays: RayCounts,
+}
+
+/// What a render produced.
+#[derive(Clone, Debug)]
+pub struct RenderOutput {
+    /// The image.
+    pub image: Image,
+    /// Rays traced.
+    pub rays: RayCounts,
+    /// Wall-clock time.
+    pub elapsed: Duration,
+}
+
+/// Renders the scene.
+pub fn render(scene: &Scene, settings: &RenderSettings) -> Result<RenderOutput, RenderError> {
+    render_with(scene, settings, &|_: &Tile, _: usize, _: usize| {})
+}
+
+/// Renders the scene, calling `on_tile(tile, done, total)` from the worker threads as each
+/// tile finishes (for progress bars and windows).
+pub fn render_with(
+    scene: &Scene,
+    settings: &RenderSettings,
+    on_tile: &(dyn Fn(&Tile, usize, usize) + Sync),
+) -> Result<RenderOutput, RenderError> {
+    let start = Instant::now();
+    let (w, h) = (settings.width, settings.height);
+    if w == 0 || h == 0 || (w as u64 * h as u64) > (1 << 31) {
+        return Err(RenderError::BadSize(w, h));
+    }
+    let rays = scene.camera().ray_generator(w, h).ok_or(RenderError::SingularCamera)?;
+    let ts = settings.tile_size.max(1);
+    let tiles: Vec<(u32, u32)> =
+        (0..h.div_ceil(ts)).flat_map(|ty| (0..w.div_ceil(ts)).map(move |tx| (tx * ts, ty * ts))).collect();
+    let total = tiles.len();
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let work = || {
+        tiles
+            .par_iter()
+            .map(|&(x, y)| {
+                let tile = render_tile(scene, settings, &rays, x, y, ts.min(w - x), ts.min(h - y));
+                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+                on_tile(&tile, n, total);
+                tile
+            })
+            .collect::<Vec<Tile>>()
+    };
+    let finished = if settings.threads == 0 {
+        work()
+    } else {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(settings.threads)
+            .build()
+            .map_err(|e| RenderError::Threads(e.to_string()))?
+            .install(work)
+    };
+    let mut image = Image::new(w, h, [0.0; 4]);
+    let mut counts = RayCounts::default();
+    for tile in &finished {
+        counts.add(&tile.rays);
+        for row in 0..tile.height {
+            for col in 0..tile.width {
+                image.set_pixel(tile.x + col, tile.y + row, tile.pixels[(row * tile.width + col) as usize]);
+            }
+        }
+    }
+    Ok(RenderOutput { image, rays: counts, elapsed: start.elapsed() })
+}
+
+/// Clamps a sample to [0, 1] (each sample is clamped before averaging).
+#[inline]
+fn clamp01(c: Rgba) -> Rgba {
+    c.clamp(Vec4::ZERO, Vec4::ONE)
+}
+
+/// A colour as the framebuffer's `f32`s.
+#[inline]
+fn to_f32(c: Rgba) -> [f32; 4] {
+    [c.x as f32, c.y as f32, c.z as f32, c.w as f32]
+}
+
+fn render_tile(
+    scene: &Scene,
+    s: &RenderSettings,
+    rays: &crate::camera::RayGenerator,
+    x0: u32,
+    y0: u32,
+    tw: u32,
+    th: u32,
+) -> Tile {
+    let mut tracer = Tracer::new(scene, s.max_depth, s.cutoff);
+    let mut offsets = Vec::new();
+    let mut sample_pixel = |tracer: &mut Tracer, px: u32, py: u32, sampling: &Sampling| -> Rgba {
+        let index = py as u64 * s.width as u64 + px as u64;
+        sampling.offsets(index, &mut offsets);
+        let mut sum = Rgba::ZERO;
+        for &(ox, oy) in &offsets {
+            let ray = rays.ray(px as Real + ox, py as Real + oy);
+            sum += clamp01(tracer.trace_primary(&ray));
+        }
+        sum / offsets.len() as Real
+    };
+    let mut pixels = Vec::with_capacity((tw * th) as usize);
+    match s.sampling {
+        Sampling::Adaptive { n, threshold } => {
+            // Centre samples of the tile and a one-pixel border, so the decision for every
+            // pixel is the same whatever the tiling.
+            let (bx0, by0) = (x0.saturating_sub(1), y0.saturating_sub(1));
+            let (bx1, by1) = ((x0 + tw + 1).min(s.width), (y0 + th + 1).min(s.height));
+            let bw = bx1 - bx0;
+            let mut centre = Vec::with_capacity((bw * (by1 - by0)) as usize);
+            for py in by0..by1 {
+                for px in bx0..bx1 {
+                    centre.push(sample_pixel(&mut tracer, px, py, &Sampling::Single));
+                }
+            }
+            let at = |px: u32, py: u32| centre[((py - by0) * bw + (px - bx0)) as usize];
+            let grid = Sampling::Grid { n };
+            for py in y0..y0 + th {
+                for px in x0..x0 + tw {
+                    let c = at(px, py);
+                    let differs = |q: Rgba| (q - c).truncate().abs().element_sum() > threshold;
+                    let busy = (px > 0 && differs(at(px - 1, py)))
+                        || (py > 0 && differs(at(px, py - 1)))
+                        || (px + 1 < s.width && differs(at(px + 1, py)))
+                        || (py + 1 < s.height && differs(at(px, py + 1)));
+                    let v = if busy { sample_pixel(&mut tracer, px, py, &grid) } else { c };
+                    pixels.push(to_f32(v));
+                }
+            }
+        }
+        sampling => {
+            for py in y0..y0 + th {
+                for px in x0..x0 + tw {
+                    pixels.push(to_f32(sample_pixel(&mut tracer, px, py, &sampling)));
+                }
+            }
+        }
+    }
+    Tile { x: x0, y: y0, width: tw, height: th, pixels, rays: tracer.counts }
+}

@@ -1,0 +1,188 @@
+//! The immutable scene: shapes with their materials, lights, camera and background, and the
+//! BVH built over them when the scene is made.
+//!
+//! ```
+//! use srt_core::math::{Real, Ray, Transform, Vec3};
+//! use srt_core::material::Material;
+//! use srt_core::scene::{Scene, SceneParts};
+//! use srt_core::shape::{Shape, Sphere};
+//! let mut parts = SceneParts::default();
+//! let m = parts.add_material(Material::default());
+//! parts.add_shape(Shape::Sphere(Sphere::new(&Transform::IDENTITY, Vec3::ZERO, 1.0).unwrap()), m);
+//! let scene = Scene::new(parts);
+//! let ray = Ray::new(Vec3::new(0.0, 0.0, 3.0), Vec3::new(0.0, 0.0, -1.0));
+//! assert_eq!(scene.intersect(&ray, 0.0, Real::INFINITY), Some((0, 2.0)));
+//! ```
+
+use crate::accel::{list, Bvh, Visit};
+use crate::camera::Camera;
+use crate::light::Light;
+use crate::material::Material;
+use crate::math::{Aabb, Ray, Real, Rgba};
+use crate::shape::Shape;
+
+/// Everything a scene is made of, before the BVH is built.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SceneParts {
+    /// The shapes, in creation order (their index is their id).
+    pub shapes: Vec<Shape>,
+    /// For each shape, the index of its material.
+    pub shape_materials: Vec<u32>,
+    /// The materials.
+    pub materials: Vec<Material>,
+    /// The enabled lights.
+    pub lights: Vec<Light>,
+    /// The camera.
+    pub camera: Camera,
+    /// What a ray that hits nothing sees (the clear colour).
+    pub background: Rgba,
+    /// The scene ambient `a_cs` (SRT's default is 0, as in the original SRT).
+    pub ambient: Rgba,
+    /// Whether lighting is on; off, a hit shows its material's diffuse colour.
+    pub lighting: bool,
+}
+
+impl Default for SceneParts {
+    fn default() -> Self {
+        Self {
+            shapes: Vec::new(),
+            shape_materials: Vec::new(),
+            materials: Vec::new(),
+            lights: vec![Light::gl_default(0)],
+            camera: Camera::default(),
+            background: Rgba::new(0.0, 0.0, 0.0, 0.0),
+            ambient: Rgba::new(0.0, 0.0, 0.0, 1.0),
+            lighting: true,
+        }
+    }
+}
+
+impl SceneParts {
+    /// Adds a material, reusing the last one when it is equal; returns its index.
+    pub fn add_material(&mut self, m: Material) -> u32 {
+        if self.materials.last() != Some(&m) {
+            self.materials.push(m);
+        }
+        (self.materials.len() - 1) as u32
+    }
+
+    /// Adds a shape with a material index; returns the shape's id.
+    pub fn add_shape(&mut self, shape: Shape, material: u32) -> u32 {
+        self.shapes.push(shape);
+        self.shape_materials.push(material);
+        (self.shapes.len() - 1) as u32
+    }
+}
+
+/// A frozen scene, ready to render from any number of threads.
+#[derive(Debug)]
+pub struct Scene {
+    parts: SceneParts,
+    bvh: Bvh,
+}
+
+impl Scene {
+    /// Freezes the parts and builds the BVH.
+    pub fn new(parts: SceneParts) -> Self {
+        debug_assert_eq!(parts.shapes.len(), parts.shape_materials.len());
+        debug_assert!(parts.shape_materials.iter().all(|&m| (m as usize) < parts.materials.len()));
+        let bounds: Vec<Aabb> = parts.shapes.iter().map(Shape::bounds).collect();
+        let bvh = Bvh::build(&bounds);
+        Self { parts, bvh }
+    }
+
+    /// The parts the scene was made of.
+    pub fn parts(&self) -> &SceneParts {
+        &self.parts
+    }
+
+    /// The shapes.
+    pub fn shapes(&self) -> &[Shape] {
+        &self.parts.shapes
+    }
+
+    /// The material of shape `id`.
+    #[inline]
+    pub fn material(&self, id: u32) -> &Material {
+        &self.parts.materials[self.parts.shape_materials[id as usize] as usize]
+    }
+
+    /// The camera.
+    pub fn camera(&self) -> &Camera {
+        &self.parts.camera
+    }
+
+    /// The bounds of all shapes.
+    pub fn bounds(&self) -> Aabb {
+        self.bvh.bounds()
+    }
+
+    /// The number of BVH nodes.
+    pub fn bvh_nodes(&self) -> usize {
+        self.bvh.node_count()
+    }
+
+    /// Closest hit through the BVH: the shape id and `t` in `(t_min, t_max)`.
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
+        let shapes = &self.parts.shapes;
+        self.bvh.closest(ray, t_min, t_max, |i, limit| shapes[i as usize].intersect(ray, t_min, limit))
+    }
+
+    /// Closest hit by testing every shape: the reference the BVH is tested against.
+    pub fn intersect_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
+        let shapes = &self.parts.shapes;
+        list::closest(shapes.len(), t_max, |i, limit| shapes[i as usize].intersect(ray, t_min, limit))
+    }
+
+    /// The fraction of light that passes along the ray in `(t_min, t_max)`: the product of
+    /// the transmission of every surface crossing (a closed glass sphere counts twice), 0 as soon
+    /// as an opaque shape is in the way. Bending is ignored (no caustics), as in Whitted's model.
+    #[inline]
+    pub fn transmittance(&self, ray: &Ray, t_min: Real, t_max: Real) -> Real {
+        let mut factor = 1.0;
+        self.bvh.visit(ray, t_min, t_max, |i| self.pass(i, ray, t_min, t_max, &mut factor));
+        factor
+    }
+
+    /// [`Scene::transmittance`] by testing every shape.
+    pub fn transmittance_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Real {
+        let mut factor = 1.0;
+        list::visit_all(self.parts.shapes.len(), |i| self.pass(i, ray, t_min, t_max, &mut factor));
+        factor
+    }
+
+    /// Whether anything blocks the ray in `(t_min, t_max)` (any hit, transmitting or not).
+    pub fn occluded(&self, ray: &Ray, t_min: Real, t_max: Real) -> bool {
+        let shapes = &self.parts.shapes;
+        self.bvh.visit(ray, t_min, t_max, |i| {
+            if shapes[i as usize].occluded(ray, t_min, t_max) {
+                Visit::Stop
+            } else {
+                Visit::Continue
+            }
+        })
+    }
+
+    #[inline]
+    fn pass(&self, i: u32, ray: &Ray, t_min: Real, t_max: Real, factor: &mut Real) -> Visit {
+        let shape = &self.parts.shapes[i as usize];
+        let t = self.material(i).transmission;
+        if t <= 0.0 {
+            if shape.occluded(ray, t_min, t_max) {
+                *factor = 0.0;
+                return Visit::Stop;
+            }
+            return Visit::Continue;
+        }
+        let n = shape.crossings(ray, t_min, t_max);
+        if n > 0 {
+            *factor *= t.min(1.0).powi(n as i32);
+        }
+        if *factor == 0.0 {
+            Visit::Stop
+        } else {
+            Visit::Continue
+        }
+    }
+}

@@ -1,0 +1,194 @@
+use super::{InvalidShape, SurfacePoint};
+use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3};
+
+/// Optional per-vertex data of a triangle.
+#[derive(Clone, Debug, PartialEq, Default)]
+pub struct TriangleAttributes {
+    /// Object-space vertex normals (for smooth shading); transformed to world at creation.
+    pub normals: Option<[Vec3; 3]>,
+    /// Texture coordinates.
+    pub uvs: Option<[Vec2; 3]>,
+}
+
+/// A triangle, counter-clockwise front, with optional per-vertex normals and texture
+/// coordinates. The test is Woop, Benthin and Wald's watertight one (JCGT 2013): a ray through
+/// an edge shared by two triangles hits at least one of them. Where vertex normals are given,
+/// the geometric normal is turned to the side they point to.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Triangle {
+    p: [Vec3; 3],
+    attributes: Option<Box<TriangleAttributes>>,
+}
+
+impl Triangle {
+    /// A triangle from object-space vertices and optional attributes under `modelview`.
+    /// Fails for non-finite vertices or zero area.
+    pub fn new(modelview: &Transform, p: [Vec3; 3], attributes: TriangleAttributes) -> Result<Self, InvalidShape> {
+        let p = p.map(|v| modelview.point(v));
+        if !p.iter().all(|v| v.is_finite()) {
+            return Err(InvalidShape("triangle vertices must be finite"));
+        }
+        let size = Aabb::from_points(p).extent().max_element();
+        let area2 = (p[1] - p[0]).cross(p[2] - p[0]).length();
+        if !(area2 > 64.0 * Real::EPSILON * size * size) {
+            return Err(InvalidShape("triangle has zero area"));
+        }
+        let normals = match attributes.normals {
+            None => None,
+            Some(n) => {
+                let n = n.map(|n| modelview.normal(n).normalize_or_zero());
+                if n.iter().any(|n| *n == Vec3::ZERO || !n.is_finite()) {
+                    return Err(InvalidShape("triangle vertex normals must be non-zero and finite"));
+                }
+                Some(n)
+            }
+        };
+        if let Some(uv) = attributes.uvs {
+            if !uv.iter().all(|t| t.is_finite()) {
+                return Err(InvalidShape("triangle texture coordinates must be finite"));
+            }
+        }
+        let attributes = TriangleAttributes { normals, uvs: attributes.uvs };
+        let attributes = (attributes != TriangleAttributes::default()).then(|| Box::new(attributes));
+        Ok(Self { p, attributes })
+    }
+
+    /// The world-space vertices.
+    pub fn vertices(&self) -> [Vec3; 3] {
+        self.p
+    }
+
+    /// The watertight test: `(t, b0, b1, b2)` for a hit in `(t_min, t_max)`.
+    #[inline]
+    fn hit(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(Real, Real, Real, Real)> {
+        let d = ray.dir;
+        let kz = d.abs().max_position();
+        let (mut kx, mut ky) = ((kz + 1) % 3, (kz + 2) % 3);
+        if d[kz] < 0.0 {
+            std::mem::swap(&mut kx, &mut ky);
+        }
+        let sx = d[kx] / d[kz];
+        let sy = d[ky] / d[kz];
+        let sz = 1.0 / d[kz];
+        let a = self.p[0] - ray.origin;
+        let b = self.p[1] - ray.origin;
+        let c = self.p[2] - ray.origin;
+        let (ax, ay) = (a[kx] - sx * a[kz], a[ky] - sy * a[kz]);
+        let (bx, by) = (b[kx] - sx * b[kz], b[ky] - sy * b[kz]);
+        let (cx, cy) = (c[kx] - sx * c[kz], c[ky] - sy * c[kz]);
+        let (mut u, mut v, mut w) = (cx * by - cy * bx, ax * cy - ay * cx, bx * ay - by * ax);
+        if cfg!(feature = "single") && (u == 0.0 || v == 0.0 || w == 0.0) {
+            // Woop et al.'s fallback: an edge function that rounds to zero is redone in f64.
+            let e = |px: Real, py: Real, qx: Real, qy: Real| (px as f64 * qy as f64 - py as f64 * qx as f64) as Real;
+            (u, v, w) = (e(cx, cy, bx, by), e(ax, ay, cx, cy), e(bx, by, ax, ay));
+        }
+        if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
+            return None;
+        }
+        let det = u + v + w;
+        if det == 0.0 {
+            return None;
+        }
+        let t_scaled = u * (sz * a[kz]) + v * (sz * b[kz]) + w * (sz * c[kz]);
+        let t = t_scaled / det;
+        if !(t > t_min && t < t_max) {
+            return None;
+        }
+        Some((t, u / det, v / det, w / det))
+    }
+
+    /// The nearest hit in `(t_min, t_max)`.
+    #[inline]
+    pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<Real> {
+        self.hit(ray, t_min, t_max).map(|h| h.0)
+    }
+
+    /// The surface at `t`, with interpolated normal and texture coordinates.
+    pub fn surface(&self, ray: &Ray, t: Real) -> SurfacePoint {
+        let (b0, b1, b2) = match self.hit(ray, Real::NEG_INFINITY, Real::INFINITY) {
+            Some((_, b0, b1, b2)) => (b0, b1, b2),
+            None => (1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0),
+        };
+        let mut normal = (self.p[1] - self.p[0]).cross(self.p[2] - self.p[0]).normalize();
+        let mut shading_normal = normal;
+        let mut uv = Vec2::new(b1, b2);
+        if let Some(attr) = &self.attributes {
+            if let Some(n) = attr.normals {
+                let s = (n[0] * b0 + n[1] * b1 + n[2] * b2).normalize_or_zero();
+                if s != Vec3::ZERO {
+                    shading_normal = s;
+                    if normal.dot(s) < 0.0 {
+                        normal = -normal;
+                    }
+                }
+            }
+            if let Some(t) = attr.uvs {
+                uv = t[0] * b0 + t[1] * b1 + t[2] * b2;
+            }
+        }
+        SurfacePoint { point: ray.at(t), normal, shading_normal, uv }
+    }
+
+    /// World bounds.
+    pub fn bounds(&self) -> Aabb {
+        Aabb::from_points(self.p)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use approx::assert_relative_eq;
+
+    const INF: Real = Real::INFINITY;
+
+    fn tri(attributes: TriangleAttributes) -> Triangle {
+        Triangle::new(&Transform::IDENTITY, [Vec3::ZERO, Vec3::X, Vec3::Y], attributes).unwrap()
+    }
+
+    #[test]
+    fn hit_inside_and_miss_outside() {
+        let t = tri(TriangleAttributes::default());
+        let ray = Ray::new(Vec3::new(0.25, 0.25, 2.0), Vec3::new(0.0, 0.0, -1.0));
+        assert_eq!(t.intersect(&ray, 0.0, INF), Some(2.0));
+        let sp = t.surface(&ray, 2.0);
+        assert_relative_eq!(sp.normal.z, 1.0);
+        assert_relative_eq!(sp.uv.x, 0.25);
+        let miss = Ray::new(Vec3::new(0.75, 0.75, 2.0), Vec3::new(0.0, 0.0, -1.0));
+        assert_eq!(t.intersect(&miss, 0.0, INF), None);
+    }
+
+    #[test]
+    fn smooth_normals_interpolate() {
+        let n = [Vec3::new(-1.0, -1.0, 1.0), Vec3::new(1.0, 0.0, 1.0), Vec3::new(0.0, 1.0, 1.0)];
+        let t = tri(TriangleAttributes { normals: Some(n), uvs: Some([Vec2::ZERO, Vec2::X, Vec2::Y]) });
+        // At vertex 1 the shading normal is vertex 1's normal.
+        let ray = Ray::new(Vec3::new(1.0 - 2e-6, 1e-6, 1.0), Vec3::new(0.0, 0.0, -1.0));
+        let s = t.surface(&ray, t.intersect(&ray, 0.0, INF).unwrap());
+        assert_relative_eq!(s.shading_normal.dot(n[1].normalize()), 1.0, epsilon = 1e-4);
+        assert_relative_eq!(s.uv.x, 1.0, epsilon = 1e-4);
+    }
+
+    #[test]
+    fn shared_edge_is_watertight() {
+        let a = Triangle::new(&Transform::IDENTITY, [Vec3::ZERO, Vec3::X, Vec3::Y], Default::default()).unwrap();
+        let b = Triangle::new(&Transform::IDENTITY, [Vec3::X, Vec3::new(1.0, 1.0, 0.0), Vec3::Y], Default::default())
+            .unwrap();
+        // Inner points of the shared edge (its ends are corners of the square, where a ray may
+        // rightly pass outside both).
+        for i in 1..100 {
+            let s = i as Real / 100.0;
+            let p = Vec3::new(s, 1.0 - s, 0.0);
+            let ray = Ray::new(Vec3::new(0.3, 0.2, 3.0), p - Vec3::new(0.3, 0.2, 3.0));
+            assert!(a.intersect(&ray, 0.0, INF).is_some() || b.intersect(&ray, 0.0, INF).is_some());
+        }
+    }
+
+    #[test]
+    fn degenerate_triangle_is_rejected() {
+        let t = Transform::IDENTITY;
+        assert!(Triangle::new(&t, [Vec3::ZERO, Vec3::X, Vec3::X * 2.0], Default::default()).is_err());
+        let zero_normal = TriangleAttributes { normals: Some([Vec3::ZERO; 3]), uvs: None };
+        assert!(Triangle::new(&t, [Vec3::ZERO, Vec3::X, Vec3::Y], zero_normal).is_err());
+    }
+}

@@ -1,1 +1,27 @@
-//! placeholder
+//! SRT's immediate-mode API, modelled on OpenGL 1.x: [`Context`] holds the matrix stacks, the
+//! lens, lights, the current material and the scene being built; `end_scene` freezes an
+//! immutable [`srt_core::scene::Scene`], and `render` traces it.
+//!
+//! ```
+//! use srt_api::{Context, MatrixMode, ApiError};
+//! let mut ctx = Context::default();
+//! // A pop with nothing pushed is GL's STACK_UNDERFLOW; the first error sticks.
+//! assert_eq!(ctx.pop_matrix(), Err(ApiError::StackUnderflow));
+//! assert_eq!(ctx.get_error(), Some(ApiError::StackUnderflow));
+//! assert_eq!(ctx.get_error(), None);
+//! ```
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+// `Real` is f32 or f64 by feature, so a cast that is a no-op in one precision is needed in the other.
+#![allow(clippy::unnecessary_cast)]
+// `!(x > 0.0)` is meant: it rejects NaN, which `x <= 0.0` would let through.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+mod context;
+pub mod demo;
+mod enums;
+mod error;
+
+pub use context::{ApiResult, Context, MAX_LIGHTS, MAX_STACK_DEPTH};
+pub use enums::{MatrixMode, Primitive, SuperSamplingMode};
+pub use error::ApiError;

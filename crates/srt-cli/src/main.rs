@@ -1,1 +1,70 @@
-fn main() {}
+//! `srt`: renders the built-in demo scene to `srt.png` when run with no arguments.
+
+use srt_api::Context;
+use srt_core::image::PngOptions;
+use std::path::Path;
+use std::process::ExitCode;
+
+const USAGE: &str = "usage: srt [-o OUT.png] [--threads N]\n\nWith no arguments, renders SRT's demo scene (800x600) to srt.png.";
+
+fn main() -> ExitCode {
+    let mut out = String::from("srt.png");
+    let mut threads = 0usize;
+    let mut args = std::env::args().skip(1);
+    while let Some(a) = args.next() {
+        match a.as_str() {
+            "-o" | "--output" => match args.next() {
+                Some(v) => out = v,
+                None => return usage("-o needs a file name"),
+            },
+            "--threads" => match args.next().and_then(|v| v.parse().ok()) {
+                Some(n) => threads = n,
+                None => return usage("--threads needs a number"),
+            },
+            "-h" | "--help" => {
+                println!("{USAGE}");
+                return ExitCode::SUCCESS;
+            }
+            other => return usage(&format!("unknown argument '{other}'")),
+        }
+    }
+    let mut ctx = Context::default();
+    if let Err(e) = ctx
+        .threads(threads)
+        .and_then(|_| srt_api::demo::original_demo(&mut ctx))
+    {
+        eprintln!("srt: building the demo scene failed: {e}");
+        return ExitCode::FAILURE;
+    }
+    let rendered = match ctx.render() {
+        Ok(r) => r,
+        Err(e) => {
+            eprintln!("srt: rendering failed: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let path = Path::new(&out);
+    if let Err(e) = rendered.image.save(path, PngOptions::default()) {
+        eprintln!("srt: cannot write {}: {e}", path.display());
+        return ExitCode::FAILURE;
+    }
+    let secs = rendered.elapsed.as_secs_f64();
+    let rays = rendered.rays.total();
+    println!(
+        "srt: wrote {} ({}x{}) in {:.2} s, {} rays ({:.1} Mrays/s)",
+        std::path::absolute(path)
+            .unwrap_or_else(|_| path.to_path_buf())
+            .display(),
+        rendered.image.width(),
+        rendered.image.height(),
+        secs,
+        rays,
+        rays as f64 / secs.max(1e-9) / 1e6
+    );
+    ExitCode::SUCCESS
+}
+
+fn usage(msg: &str) -> ExitCode {
+    eprintln!("srt: {msg}\n{USAGE}");
+    ExitCode::from(2)
+}

@@ -65,7 +65,11 @@ pub enum Lens {
 impl Default for Lens {
     /// fovy 45°, the image's aspect, near 1 (the original SRT's `srtCreateWindow` defaults).
     fn default() -> Self {
-        Lens::Perspective { fovy_degrees: 45.0, aspect: None, near: 1.0 }
+        Lens::Perspective {
+            fovy_degrees: 45.0,
+            aspect: None,
+            near: 1.0,
+        }
     }
 }
 
@@ -73,7 +77,11 @@ impl Lens {
     /// The eye-to-clip matrix for an image of this size.
     pub fn matrix(&self, width: u32, height: u32) -> Mat4 {
         match *self {
-            Lens::Perspective { fovy_degrees, aspect, near } => {
+            Lens::Perspective {
+                fovy_degrees,
+                aspect,
+                near,
+            } => {
                 let aspect = aspect.unwrap_or(width as Real / height.max(1) as Real);
                 let f = 1.0 / (fovy_degrees.to_radians() * 0.5).tan();
                 Mat4::from_cols(
@@ -83,17 +91,41 @@ impl Lens {
                     Vec4::new(0.0, 0.0, -2.0 * near, 0.0),
                 )
             }
-            Lens::Frustum { left: l, right: r, bottom: b, top: t, near: n, far: f } => Mat4::from_cols(
+            Lens::Frustum {
+                left: l,
+                right: r,
+                bottom: b,
+                top: t,
+                near: n,
+                far: f,
+            } => Mat4::from_cols(
                 Vec4::new(2.0 * n / (r - l), 0.0, 0.0, 0.0),
                 Vec4::new(0.0, 2.0 * n / (t - b), 0.0, 0.0),
-                Vec4::new((r + l) / (r - l), (t + b) / (t - b), -(f + n) / (f - n), -1.0),
+                Vec4::new(
+                    (r + l) / (r - l),
+                    (t + b) / (t - b),
+                    -(f + n) / (f - n),
+                    -1.0,
+                ),
                 Vec4::new(0.0, 0.0, -2.0 * f * n / (f - n), 0.0),
             ),
-            Lens::Ortho { left: l, right: r, bottom: b, top: t, near: n, far: f } => Mat4::from_cols(
+            Lens::Ortho {
+                left: l,
+                right: r,
+                bottom: b,
+                top: t,
+                near: n,
+                far: f,
+            } => Mat4::from_cols(
                 Vec4::new(2.0 / (r - l), 0.0, 0.0, 0.0),
                 Vec4::new(0.0, 2.0 / (t - b), 0.0, 0.0),
                 Vec4::new(0.0, 0.0, -2.0 / (f - n), 0.0),
-                Vec4::new(-(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n), 1.0),
+                Vec4::new(
+                    -(r + l) / (r - l),
+                    -(t + b) / (t - b),
+                    -(f + n) / (f - n),
+                    1.0,
+                ),
             ),
         }
     }
@@ -110,7 +142,10 @@ pub struct Camera {
 
 impl Default for Camera {
     fn default() -> Self {
-        Self { pose: Mat4::IDENTITY, lens: Lens::default() }
+        Self {
+            pose: Mat4::IDENTITY,
+            lens: Lens::default(),
+        }
     }
 }
 
@@ -134,7 +169,10 @@ impl Camera {
             return None;
         }
         let ndc = clip.truncate() / clip.w;
-        Some(((ndc.x + 1.0) * 0.5 * width as Real, (ndc.y + 1.0) * 0.5 * height as Real))
+        Some((
+            (ndc.x + 1.0) * 0.5 * width as Real,
+            (ndc.y + 1.0) * 0.5 * height as Real,
+        ))
     }
 }
 
@@ -170,9 +208,15 @@ mod tests {
     #[test]
     fn seed_camera_frames_the_red_sphere() {
         // SPEC.md §8.5: with the camera at z = 4.5 the red sphere's centre lands at ≈ (489, 232).
-        let cam = Camera { pose: Mat4::from_translation(Vec3::new(0.0, 0.0, 4.5)), lens: Lens::default() };
+        let cam = Camera {
+            pose: Mat4::from_translation(Vec3::new(0.0, 0.0, 4.5)),
+            lens: Lens::default(),
+        };
         let (x, y) = cam.project(Vec3::new(1.1, -0.85, -4.5), 800, 600).unwrap();
-        assert!((x - 489.0).abs() < 1.0 && (y - 232.0).abs() < 1.0, "({x}, {y})");
+        assert!(
+            (x - 489.0).abs() < 1.0 && (y - 232.0).abs() < 1.0,
+            "({x}, {y})"
+        );
         // And the ray through that pixel passes through the centre.
         let r = cam.ray_generator(800, 600).unwrap().ray(x, 600.0 - y);
         let to_c = Vec3::new(1.1, -0.85, -4.5) - r.origin;
@@ -183,7 +227,14 @@ mod tests {
     fn ortho_rays_are_parallel() {
         let cam = Camera {
             pose: Mat4::IDENTITY,
-            lens: Lens::Ortho { left: -1.0, right: 1.0, bottom: -1.0, top: 1.0, near: -1.0, far: 1.0 },
+            lens: Lens::Ortho {
+                left: -1.0,
+                right: 1.0,
+                bottom: -1.0,
+                top: 1.0,
+                near: -1.0,
+                far: 1.0,
+            },
         };
         let g = cam.ray_generator(10, 10).unwrap();
         let (a, b) = (g.ray(0.5, 0.5), g.ray(9.5, 9.5));
@@ -196,12 +247,25 @@ mod tests {
     fn frustum_matches_perspective() {
         let n = 1.0;
         let t = n * (22.5 as Real).to_radians().tan();
-        let persp = Camera { pose: Mat4::IDENTITY, lens: Lens::default() };
+        let persp = Camera {
+            pose: Mat4::IDENTITY,
+            lens: Lens::default(),
+        };
         let frus = Camera {
             pose: Mat4::IDENTITY,
-            lens: Lens::Frustum { left: -t, right: t, bottom: -t, top: t, near: n, far: 100.0 },
+            lens: Lens::Frustum {
+                left: -t,
+                right: t,
+                bottom: -t,
+                top: t,
+                near: n,
+                far: 100.0,
+            },
         };
-        let (a, b) = (persp.ray_generator(64, 64).unwrap(), frus.ray_generator(64, 64).unwrap());
+        let (a, b) = (
+            persp.ray_generator(64, 64).unwrap(),
+            frus.ray_generator(64, 64).unwrap(),
+        );
         for (x, y) in [(0.5, 0.5), (33.0, 12.0), (63.5, 63.5)] {
             assert_relative_eq!(a.ray(x, y).dir.dot(b.ray(x, y).dir), 1.0, epsilon = 1e-9);
         }

@@ -32,7 +32,11 @@ pub struct PngOptions {
 impl Image {
     /// An image filled with one colour.
     pub fn new(width: u32, height: u32, fill: [f32; 4]) -> Self {
-        Self { width, height, pixels: vec![fill; width as usize * height as usize] }
+        Self {
+            width,
+            height,
+            pixels: vec![fill; width as usize * height as usize],
+        }
     }
 
     /// Width in pixels.
@@ -81,7 +85,11 @@ impl Image {
 
     fn write_png_to(&self, w: impl Write, options: PngOptions) -> io::Result<()> {
         let mut enc = png::Encoder::new(w, self.width, self.height);
-        enc.set_color(if options.alpha { png::ColorType::Rgba } else { png::ColorType::Rgb });
+        enc.set_color(if options.alpha {
+            png::ColorType::Rgba
+        } else {
+            png::ColorType::Rgb
+        });
         enc.set_depth(png::BitDepth::Eight);
         if options.srgb {
             enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
@@ -91,7 +99,9 @@ impl Image {
         let data: Vec<u8> = if options.alpha {
             rgba
         } else {
-            rgba.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect()
+            rgba.chunks_exact(4)
+                .flat_map(|p| [p[0], p[1], p[2]])
+                .collect()
         };
         writer.write_image_data(&data).map_err(io::Error::other)?;
         writer.finish().map_err(io::Error::other)
@@ -107,7 +117,10 @@ impl Image {
         write_atomically(path, |w| {
             write!(w, "P6\n{} {}\n255\n", self.width, self.height)?;
             let rgba = self.to_rgba8(false);
-            let rgb: Vec<u8> = rgba.chunks_exact(4).flat_map(|p| [p[0], p[1], p[2]]).collect();
+            let rgb: Vec<u8> = rgba
+                .chunks_exact(4)
+                .flat_map(|p| [p[0], p[1], p[2]])
+                .collect();
             w.write_all(&rgb)
         })
     }
@@ -129,14 +142,20 @@ impl Image {
 
     /// Writes by extension: `.png` (with `options`), `.ppm`, or `.pfm`.
     pub fn save(&self, path: &Path, options: PngOptions) -> io::Result<()> {
-        let ext = path.extension().and_then(|e| e.to_str()).map(str::to_ascii_lowercase);
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
         match ext.as_deref() {
             Some("png") => self.write_png(path, options),
             Some("ppm") => self.write_ppm(path),
             Some("pfm") => self.write_pfm(path),
             _ => Err(io::Error::new(
                 io::ErrorKind::InvalidInput,
-                format!("{}: unknown image type (use .png, .ppm or .pfm)", path.display()),
+                format!(
+                    "{}: unknown image type (use .png, .ppm or .pfm)",
+                    path.display()
+                ),
             )),
         }
     }
@@ -161,7 +180,10 @@ pub fn srgb_encode(v: f32) -> f32 {
 
 /// Writes through `write` into a temporary file beside `path`, then renames it onto `path`.
 /// On any error the temporary file is removed and `path` is untouched.
-pub fn write_atomically(path: &Path, write: impl FnOnce(&mut BufWriter<fs::File>) -> io::Result<()>) -> io::Result<()> {
+pub fn write_atomically(
+    path: &Path,
+    write: impl FnOnce(&mut BufWriter<fs::File>) -> io::Result<()>,
+) -> io::Result<()> {
     let tmp = temporary_name(path);
     let result = (|| {
         let mut w = BufWriter::new(fs::File::create(&tmp)?);
@@ -178,7 +200,10 @@ pub fn write_atomically(path: &Path, write: impl FnOnce(&mut BufWriter<fs::File>
 }
 
 fn temporary_name(path: &Path) -> PathBuf {
-    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
     path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
 }
 
@@ -200,14 +225,24 @@ mod tests {
         fs::create_dir_all(&dir).unwrap();
         let img = Image::new(3, 2, [0.25, 0.5, 1.0, 0.5]);
         let path = dir.join("a.png");
-        img.write_png(&path, PngOptions { alpha: true, srgb: false }).unwrap();
+        img.write_png(
+            &path,
+            PngOptions {
+                alpha: true,
+                srgb: false,
+            },
+        )
+        .unwrap();
         let bytes = fs::read(&path).unwrap();
         assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
         let decoder = png::Decoder::new(std::io::Cursor::new(bytes));
         let mut reader = decoder.read_info().unwrap();
         let mut buf = vec![0; reader.output_buffer_size().unwrap()];
         let info = reader.next_frame(&mut buf).unwrap();
-        assert_eq!((info.width, info.height, info.color_type), (3, 2, png::ColorType::Rgba));
+        assert_eq!(
+            (info.width, info.height, info.color_type),
+            (3, 2, png::ColorType::Rgba)
+        );
         assert_eq!(&buf[..4], &[64, 128, 255, 128]);
         // A failed write (into a directory that does not exist) leaves nothing behind.
         let bad = dir.join("missing").join("b.png");
@@ -217,7 +252,11 @@ mod tests {
         img.write_pfm(&dir.join("a.pfm")).unwrap();
         let pfm = fs::read(dir.join("a.pfm")).unwrap();
         assert_eq!(pfm.len(), b"PF\n3 2\n-1.0\n".len() + 3 * 2 * 3 * 4);
-        let leftovers: Vec<_> = fs::read_dir(&dir).unwrap().filter_map(|e| e.ok()).filter(|e| e.file_name().to_string_lossy().ends_with(".tmp")).collect();
+        let leftovers: Vec<_> = fs::read_dir(&dir)
+            .unwrap()
+            .filter_map(|e| e.ok())
+            .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
+            .collect();
         assert!(leftovers.is_empty());
         fs::remove_dir_all(&dir).unwrap();
     }

@@ -20,6 +20,10 @@
 //! ```
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+// `Real` is f32 or f64 by feature, so a cast that is a no-op in one precision is needed in the other.
+#![allow(clippy::unnecessary_cast)]
+// `!(x > 0.0)` is meant: it rejects NaN, which `x <= 0.0` would let through.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod accel;
 pub mod camera;

@@ -35,7 +35,11 @@ impl Light {
     /// OpenGL's initial state of light `index`: light 0 is white, the others black; all are
     /// directional along -z with no spot and no attenuation.
     pub fn gl_default(index: usize) -> Self {
-        let c = if index == 0 { Rgba::ONE } else { Rgba::new(0.0, 0.0, 0.0, 1.0) };
+        let c = if index == 0 {
+            Rgba::ONE
+        } else {
+            Rgba::new(0.0, 0.0, 0.0, 1.0)
+        };
         Self {
             ambient: Rgba::new(0.0, 0.0, 0.0, 1.0),
             diffuse: c,
@@ -54,7 +58,11 @@ impl Light {
     #[inline]
     pub fn toward(&self, p: Vec3) -> (Vec3, Real, Real) {
         let (dir, dist, attenuation) = if self.position.w == 0.0 {
-            (self.position.truncate().normalize_or_zero(), Real::INFINITY, 1.0)
+            (
+                self.position.truncate().normalize_or_zero(),
+                Real::INFINITY,
+                1.0,
+            )
         } else {
             let v = self.position.truncate() / self.position.w - p;
             let d = v.length();

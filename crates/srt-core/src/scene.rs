@@ -85,7 +85,10 @@ impl Scene {
     /// Freezes the parts and builds the BVH.
     pub fn new(parts: SceneParts) -> Self {
         debug_assert_eq!(parts.shapes.len(), parts.shape_materials.len());
-        debug_assert!(parts.shape_materials.iter().all(|&m| (m as usize) < parts.materials.len()));
+        debug_assert!(parts
+            .shape_materials
+            .iter()
+            .all(|&m| (m as usize) < parts.materials.len()));
         let bounds: Vec<Aabb> = parts.shapes.iter().map(Shape::bounds).collect();
         let bvh = Bvh::build(&bounds);
         Self { parts, bvh }
@@ -126,13 +129,17 @@ impl Scene {
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
         let shapes = &self.parts.shapes;
-        self.bvh.closest(ray, t_min, t_max, |i, limit| shapes[i as usize].intersect(ray, t_min, limit))
+        self.bvh.closest(ray, t_min, t_max, |i, limit| {
+            shapes[i as usize].intersect(ray, t_min, limit)
+        })
     }
 
     /// Closest hit by testing every shape: the reference the BVH is tested against.
     pub fn intersect_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
         let shapes = &self.parts.shapes;
-        list::closest(shapes.len(), t_max, |i, limit| shapes[i as usize].intersect(ray, t_min, limit))
+        list::closest(shapes.len(), t_max, |i, limit| {
+            shapes[i as usize].intersect(ray, t_min, limit)
+        })
     }
 
     /// The fraction of light that passes along the ray in `(t_min, t_max)`: the product of
@@ -141,14 +148,18 @@ impl Scene {
     #[inline]
     pub fn transmittance(&self, ray: &Ray, t_min: Real, t_max: Real) -> Real {
         let mut factor = 1.0;
-        self.bvh.visit(ray, t_min, t_max, |i| self.pass(i, ray, t_min, t_max, &mut factor));
+        self.bvh.visit(ray, t_min, t_max, |i| {
+            self.pass(i, ray, t_min, t_max, &mut factor)
+        });
         factor
     }
 
     /// [`Scene::transmittance`] by testing every shape.
     pub fn transmittance_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Real {
         let mut factor = 1.0;
-        list::visit_all(self.parts.shapes.len(), |i| self.pass(i, ray, t_min, t_max, &mut factor));
+        list::visit_all(self.parts.shapes.len(), |i| {
+            self.pass(i, ray, t_min, t_max, &mut factor)
+        });
         factor
     }
 

@@ -41,12 +41,18 @@ impl Bvh {
             .collect();
         let centroids: Vec<Vec3> = bounds.iter().map(Aabb::center).collect();
         let mut nodes = Vec::with_capacity(2 * indices.len().max(1));
-        nodes.push(Node { bounds: Aabb::EMPTY, first: 0, count: indices.len() as u32 });
+        nodes.push(Node {
+            bounds: Aabb::EMPTY,
+            first: 0,
+            count: indices.len() as u32,
+        });
         // (node, start, end, depth)
         let mut stack = vec![(0usize, 0usize, indices.len(), 0usize)];
         while let Some((node, start, end, depth)) = stack.pop() {
             let prims = &mut indices[start..end];
-            let node_bounds = prims.iter().fold(Aabb::EMPTY, |b, &i| b.union(bounds[i as usize]));
+            let node_bounds = prims
+                .iter()
+                .fold(Aabb::EMPTY, |b, &i| b.union(bounds[i as usize]));
             nodes[node].bounds = node_bounds;
             nodes[node].first = start as u32;
             nodes[node].count = prims.len() as u32;
@@ -57,8 +63,16 @@ impl Bvh {
                 continue;
             };
             let left = nodes.len();
-            nodes.push(Node { bounds: Aabb::EMPTY, first: 0, count: 0 });
-            nodes.push(Node { bounds: Aabb::EMPTY, first: 0, count: 0 });
+            nodes.push(Node {
+                bounds: Aabb::EMPTY,
+                first: 0,
+                count: 0,
+            });
+            nodes.push(Node {
+                bounds: Aabb::EMPTY,
+                first: 0,
+                count: 0,
+            });
             nodes[node].first = left as u32;
             nodes[node].count = 0;
             stack.push((left + 1, start + mid, end, depth + 1));
@@ -92,7 +106,12 @@ impl Bvh {
         let mut limit = t_max;
         let mut stack = [0u32; MAX_DEPTH + 4];
         let mut top = 0usize;
-        if self.indices.is_empty() || self.nodes[0].bounds.hit(ray.origin, inv, t_min, limit).is_none() {
+        if self.indices.is_empty()
+            || self.nodes[0]
+                .bounds
+                .hit(ray.origin, inv, t_min, limit)
+                .is_none()
+        {
             return None;
         }
         let mut node = 0u32;
@@ -110,8 +129,12 @@ impl Bvh {
                 }
             } else {
                 let (a, b) = (n.first, n.first + 1);
-                let ta = self.nodes[a as usize].bounds.hit(ray.origin, inv, t_min, limit);
-                let tb = self.nodes[b as usize].bounds.hit(ray.origin, inv, t_min, limit);
+                let ta = self.nodes[a as usize]
+                    .bounds
+                    .hit(ray.origin, inv, t_min, limit);
+                let tb = self.nodes[b as usize]
+                    .bounds
+                    .hit(ray.origin, inv, t_min, limit);
                 match (ta, tb) {
                     (Some(x), Some(y)) => {
                         let (near, far) = if x <= y { (a, b) } else { (b, a) };
@@ -143,7 +166,13 @@ impl Bvh {
     /// Calls `visit` for every primitive whose box the ray meets in `[t_min, t_max]`, until it
     /// says stop. Returns true when stopped (an any-hit query stops at the first hit).
     #[inline]
-    pub fn visit(&self, ray: &Ray, t_min: Real, t_max: Real, mut visit: impl FnMut(u32) -> Visit) -> bool {
+    pub fn visit(
+        &self,
+        ray: &Ray,
+        t_min: Real,
+        t_max: Real,
+        mut visit: impl FnMut(u32) -> Visit,
+    ) -> bool {
         let inv = ray.dir.recip();
         let mut stack = [0u32; MAX_DEPTH + 4];
         let mut top = 0usize;
@@ -177,8 +206,15 @@ impl Bvh {
 
 /// Chooses a split of `prims` by binned SAH and partitions them in place. Returns the size of
 /// the left part, or `None` when a leaf is cheaper (and small enough).
-fn split(prims: &mut [u32], bounds: &[Aabb], centroids: &[Vec3], node_bounds: &Aabb) -> Option<usize> {
-    let centroid_bounds = prims.iter().fold(Aabb::EMPTY, |b, &i| b.include(centroids[i as usize]));
+fn split(
+    prims: &mut [u32],
+    bounds: &[Aabb],
+    centroids: &[Vec3],
+    node_bounds: &Aabb,
+) -> Option<usize> {
+    let centroid_bounds = prims
+        .iter()
+        .fold(Aabb::EMPTY, |b, &i| b.include(centroids[i as usize]));
     let axis = centroid_bounds.longest_axis();
     let (lo, hi) = (centroid_bounds.min[axis], centroid_bounds.max[axis]);
     if !(hi > lo) {
@@ -238,7 +274,8 @@ mod tests {
     fn grid_boxes(n: usize) -> Vec<Aabb> {
         (0..n)
             .map(|i| {
-                let c = Vec3::new((i % 17) as Real, ((i / 17) % 13) as Real, (i / 221) as Real) * 2.0;
+                let c =
+                    Vec3::new((i % 17) as Real, ((i / 17) % 13) as Real, (i / 221) as Real) * 2.0;
                 Aabb::new(c - Vec3::splat(0.4), c + Vec3::splat(0.4))
             })
             .collect()
@@ -266,7 +303,10 @@ mod tests {
         let bvh = Bvh::build(&boxes);
         for k in 0..200 {
             let a = k as Real * 0.37;
-            let ray = Ray::new(Vec3::new(-3.0, 5.0, 4.0), Vec3::new(a.cos() + 1.2, a.sin(), (a * 0.3).cos()));
+            let ray = Ray::new(
+                Vec3::new(-3.0, 5.0, 4.0),
+                Vec3::new(a.cos() + 1.2, a.sin(), (a * 0.3).cos()),
+            );
             let inv = ray.dir.recip();
             let f = |i: u32, t_max: Real| boxes[i as usize].hit(ray.origin, inv, 0.0, t_max);
             let from_bvh = bvh.closest(&ray, 0.0, Real::INFINITY, f);
@@ -292,7 +332,9 @@ mod tests {
     fn empty_tree_answers_nothing() {
         let bvh = Bvh::build(&[]);
         let ray = Ray::new(Vec3::ZERO, Vec3::X);
-        assert!(bvh.closest(&ray, 0.0, Real::INFINITY, |_, _| Some(1.0)).is_none());
+        assert!(bvh
+            .closest(&ray, 0.0, Real::INFINITY, |_, _| Some(1.0))
+            .is_none());
         assert!(!bvh.visit(&ray, 0.0, Real::INFINITY, |_| Visit::Stop));
     }
 }

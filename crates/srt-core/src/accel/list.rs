@@ -6,7 +6,11 @@ use crate::math::Real;
 
 /// The nearest primitive hit among `0..count`, where `hit(i, t_max)` returns the hit parameter
 /// of primitive `i` if it is below `t_max`. Ties go to the lower index.
-pub fn closest(count: usize, t_max: Real, mut hit: impl FnMut(u32, Real) -> Option<Real>) -> Option<(u32, Real)> {
+pub fn closest(
+    count: usize,
+    t_max: Real,
+    mut hit: impl FnMut(u32, Real) -> Option<Real>,
+) -> Option<(u32, Real)> {
     let mut best: Option<(u32, Real)> = None;
     let mut limit = t_max;
     for i in 0..count as u32 {

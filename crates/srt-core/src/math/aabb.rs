@@ -17,12 +17,18 @@ impl Default for Aabb {
 
 impl Aabb {
     /// The box that contains nothing; `union` with it is the identity.
-    pub const EMPTY: Aabb = Aabb { min: Vec3::splat(Real::INFINITY), max: Vec3::splat(Real::NEG_INFINITY) };
+    pub const EMPTY: Aabb = Aabb {
+        min: Vec3::splat(Real::INFINITY),
+        max: Vec3::splat(Real::NEG_INFINITY),
+    };
 
     /// The box spanned by two corners.
     #[inline]
     pub fn new(a: Vec3, b: Vec3) -> Self {
-        Self { min: a.min(b), max: a.max(b) }
+        Self {
+            min: a.min(b),
+            max: a.max(b),
+        }
     }
 
     /// The smallest box holding all `points`.
@@ -33,13 +39,19 @@ impl Aabb {
     /// This box grown to hold `p`.
     #[inline]
     pub fn include(self, p: Vec3) -> Self {
-        Self { min: self.min.min(p), max: self.max.max(p) }
+        Self {
+            min: self.min.min(p),
+            max: self.max.max(p),
+        }
     }
 
     /// The smallest box holding both.
     #[inline]
     pub fn union(self, o: Aabb) -> Self {
-        Self { min: self.min.min(o.min), max: self.max.max(o.max) }
+        Self {
+            min: self.min.min(o.min),
+            max: self.max.max(o.max),
+        }
     }
 
     /// True for the empty box.
@@ -110,13 +122,21 @@ mod tests {
     fn slab_hit_and_miss() {
         let b = Aabb::new(Vec3::splat(-1.0), Vec3::splat(1.0));
         let inv = Vec3::new(1.0, 0.0, 0.0).recip();
-        assert_eq!(b.hit(Vec3::new(-3.0, 0.0, 0.0), inv, 0.0, Real::INFINITY), Some(2.0));
-        assert_eq!(b.hit(Vec3::new(-3.0, 2.0, 0.0), inv, 0.0, Real::INFINITY), None);
+        assert_eq!(
+            b.hit(Vec3::new(-3.0, 0.0, 0.0), inv, 0.0, Real::INFINITY),
+            Some(2.0)
+        );
+        assert_eq!(
+            b.hit(Vec3::new(-3.0, 2.0, 0.0), inv, 0.0, Real::INFINITY),
+            None
+        );
         assert_eq!(b.hit(Vec3::new(-3.0, 0.0, 0.0), inv, 0.0, 1.5), None);
         // Origin inside: the entry is clamped to t_min.
         assert_eq!(b.hit(Vec3::ZERO, inv, 0.0, Real::INFINITY), Some(0.0));
         // Grazing the face plane y = 1 counts.
-        assert!(b.hit(Vec3::new(-3.0, 1.0, 0.0), inv, 0.0, Real::INFINITY).is_some());
+        assert!(b
+            .hit(Vec3::new(-3.0, 1.0, 0.0), inv, 0.0, Real::INFINITY)
+            .is_some());
     }
 
     #[test]

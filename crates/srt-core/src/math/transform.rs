@@ -19,7 +19,10 @@ impl Default for Transform {
 
 impl Transform {
     /// The identity.
-    pub const IDENTITY: Transform = Transform { m: Mat4::IDENTITY, inv: Mat4::IDENTITY };
+    pub const IDENTITY: Transform = Transform {
+        m: Mat4::IDENTITY,
+        inv: Mat4::IDENTITY,
+    };
 
     /// A transform from its matrix, or `None` when the matrix is singular or not finite.
     pub fn new(m: Mat4) -> Option<Self> {
@@ -33,12 +36,18 @@ impl Transform {
 
     /// `self * other`: `other` acts first.
     pub fn then_apply(&self, other: &Transform) -> Transform {
-        Transform { m: self.m * other.m, inv: other.inv * self.inv }
+        Transform {
+            m: self.m * other.m,
+            inv: other.inv * self.inv,
+        }
     }
 
     /// The inverse transform (swaps the two matrices).
     pub fn inverse(&self) -> Transform {
-        Transform { m: self.inv, inv: self.m }
+        Transform {
+            m: self.inv,
+            inv: self.m,
+        }
     }
 
     /// Transforms a point (w = 1).
@@ -57,13 +66,20 @@ impl Transform {
     #[inline]
     pub fn normal(&self, n: Vec3) -> Vec3 {
         let i = &self.inv;
-        Vec3::new(i.x_axis.truncate().dot(n), i.y_axis.truncate().dot(n), i.z_axis.truncate().dot(n))
+        Vec3::new(
+            i.x_axis.truncate().dot(n),
+            i.y_axis.truncate().dot(n),
+            i.z_axis.truncate().dot(n),
+        )
     }
 
     /// Transforms a world-space ray into object space with the inverse; `t` is preserved.
     #[inline]
     pub fn ray_to_object(&self, ray: &Ray) -> Ray {
-        Ray::new(self.inv.transform_point3(ray.origin), self.inv.transform_vector3(ray.dir))
+        Ray::new(
+            self.inv.transform_point3(ray.origin),
+            self.inv.transform_vector3(ray.dir),
+        )
     }
 
     /// Transforms a homogeneous point.
@@ -82,7 +98,8 @@ impl Transform {
         let l = Mat3::from_mat4(self.m);
         let (a, b, c) = (l.x_axis, l.y_axis, l.z_axis);
         let s2 = a.length_squared();
-        let tol = 1e-9 * s2.max(Real::MIN_POSITIVE) * if cfg!(feature = "single") { 1e4 } else { 1.0 };
+        let tol =
+            1e-9 * s2.max(Real::MIN_POSITIVE) * if cfg!(feature = "single") { 1e4 } else { 1.0 };
         let ok = (b.length_squared() - s2).abs() <= tol
             && (c.length_squared() - s2).abs() <= tol
             && a.dot(b).abs() <= tol
@@ -128,9 +145,15 @@ mod tests {
     #[test]
     fn similarity_detection() {
         let r = Mat4::from_rotation_y(0.3) * Mat4::from_scale(Vec3::splat(2.5));
-        assert_relative_eq!(Transform::new(r).unwrap().uniform_scale().unwrap(), 2.5, epsilon = 1e-5);
+        assert_relative_eq!(
+            Transform::new(r).unwrap().uniform_scale().unwrap(),
+            2.5,
+            epsilon = 1e-5
+        );
         let s = Mat4::from_scale(Vec3::new(1.0, 2.0, 1.0));
         assert!(Transform::new(s).unwrap().uniform_scale().is_none());
-        assert!(Transform::new(Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0))).unwrap().flips_handedness());
+        assert!(Transform::new(Mat4::from_scale(Vec3::new(-1.0, 1.0, 1.0)))
+            .unwrap()
+            .flips_handedness());
     }
 }

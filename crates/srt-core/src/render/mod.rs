@@ -124,10 +124,14 @@ pub fn render_with(
     if w == 0 || h == 0 || (w as u64 * h as u64) > (1 << 31) {
         return Err(RenderError::BadSize(w, h));
     }
-    let rays = scene.camera().ray_generator(w, h).ok_or(RenderError::SingularCamera)?;
+    let rays = scene
+        .camera()
+        .ray_generator(w, h)
+        .ok_or(RenderError::SingularCamera)?;
     let ts = settings.tile_size.max(1);
-    let tiles: Vec<(u32, u32)> =
-        (0..h.div_ceil(ts)).flat_map(|ty| (0..w.div_ceil(ts)).map(move |tx| (tx * ts, ty * ts))).collect();
+    let tiles: Vec<(u32, u32)> = (0..h.div_ceil(ts))
+        .flat_map(|ty| (0..w.div_ceil(ts)).map(move |tx| (tx * ts, ty * ts)))
+        .collect();
     let total = tiles.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
     let work = || {
@@ -156,11 +160,19 @@ pub fn render_with(
         counts.add(&tile.rays);
         for row in 0..tile.height {
             for col in 0..tile.width {
-                image.set_pixel(tile.x + col, tile.y + row, tile.pixels[(row * tile.width + col) as usize]);
+                image.set_pixel(
+                    tile.x + col,
+                    tile.y + row,
+                    tile.pixels[(row * tile.width + col) as usize],
+                );
             }
         }
     }
-    Ok(RenderOutput { image, rays: counts, elapsed: start.elapsed() })
+    Ok(RenderOutput {
+        image,
+        rays: counts,
+        elapsed: start.elapsed(),
+    })
 }
 
 /// Clamps a sample to [0, 1] (each sample is clamped before averaging).
@@ -220,7 +232,11 @@ fn render_tile(
                         || (py > 0 && differs(at(px, py - 1)))
                         || (px + 1 < s.width && differs(at(px + 1, py)))
                         || (py + 1 < s.height && differs(at(px, py + 1)));
-                    let v = if busy { sample_pixel(&mut tracer, px, py, &grid) } else { c };
+                    let v = if busy {
+                        sample_pixel(&mut tracer, px, py, &grid)
+                    } else {
+                        c
+                    };
                     pixels.push(to_f32(v));
                 }
             }
@@ -233,5 +249,12 @@ fn render_tile(
             }
         }
     }
-    Tile { x: x0, y: y0, width: tw, height: th, pixels, rays: tracer.counts }
+    Tile {
+        x: x0,
+        y: y0,
+        width: tw,
+        height: th,
+        pixels,
+        rays: tracer.counts,
+    }
 }

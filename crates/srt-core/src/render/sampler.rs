@@ -6,9 +6,10 @@
 use crate::math::Real;
 
 /// How pixels are sampled.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Default)]
 pub enum Sampling {
     /// One ray through the centre of each pixel (the default, as in the original SRT).
+    #[default]
     Single,
     /// An `n`×`n` regular grid centred in the pixel, box filtered.
     Grid {
@@ -33,11 +34,6 @@ pub enum Sampling {
     },
 }
 
-impl Default for Sampling {
-    fn default() -> Self {
-        Sampling::Single
-    }
-}
 
 impl Sampling {
     /// The sub-pixel offsets in [0, 1)² of pixel number `pixel` for the grid-type modes;
@@ -61,7 +57,10 @@ impl Sampling {
                 for b in 0..n {
                     for a in 0..n {
                         let k = (b * n + a) as u64;
-                        let (u, v) = (unit(hash3(seed, pixel, 2 * k)), unit(hash3(seed, pixel, 2 * k + 1)));
+                        let (u, v) = (
+                            unit(hash3(seed, pixel, 2 * k)),
+                            unit(hash3(seed, pixel, 2 * k + 1)),
+                        );
                         out.push(((a as Real + u) * step, (b as Real + v) * step));
                     }
                 }
@@ -99,7 +98,10 @@ mod tests {
     fn grid_is_centred() {
         let mut v = Vec::new();
         Sampling::Grid { n: 2 }.offsets(0, &mut v);
-        assert_eq!(v, vec![(0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.75, 0.75)]);
+        assert_eq!(
+            v,
+            vec![(0.25, 0.25), (0.75, 0.25), (0.25, 0.75), (0.75, 0.75)]
+        );
     }
 
     #[test]

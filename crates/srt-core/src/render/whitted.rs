@@ -58,7 +58,12 @@ pub struct Tracer<'a> {
 impl<'a> Tracer<'a> {
     /// A tracer with a depth limit (primary rays are depth 1) and a contribution cutoff.
     pub fn new(scene: &'a Scene, max_depth: u32, cutoff: Real) -> Self {
-        Self { scene, max_depth, cutoff, counts: RayCounts::default() }
+        Self {
+            scene,
+            max_depth,
+            cutoff,
+            counts: RayCounts::default(),
+        }
     }
 
     /// The colour seen along a camera ray (not clamped).
@@ -81,12 +86,17 @@ impl<'a> Tracer<'a> {
         let d = ray.dir.normalize();
         // Face the normals toward the incoming ray; remember whether we were inside.
         let entering = sp.normal.dot(d) < 0.0;
-        let (n, mut ns) = if entering { (sp.normal, sp.shading_normal) } else { (-sp.normal, -sp.shading_normal) };
+        let (n, mut ns) = if entering {
+            (sp.normal, sp.shading_normal)
+        } else {
+            (-sp.normal, -sp.shading_normal)
+        };
         if ns.dot(d) >= 0.0 {
             ns = n;
         }
         let p = sp.point;
-        let eps = OFFSET_RELATIVE * (p.abs().max_element() + ray.origin.abs().max_element() + t * ray.dir.length());
+        let eps = OFFSET_RELATIVE
+            * (p.abs().max_element() + ray.origin.abs().max_element() + t * ray.dir.length());
         let alpha = m.diffuse.w;
 
         if !scene.parts().lighting {
@@ -99,7 +109,11 @@ impl<'a> Tracer<'a> {
             let (mut r, mut tr) = (m.reflectivity, m.transmission);
             let mut refracted = None;
             if tr > 0.0 {
-                let eta = if entering { 1.0 / m.refraction_index } else { m.refraction_index };
+                let eta = if entering {
+                    1.0 / m.refraction_index
+                } else {
+                    m.refraction_index
+                };
                 match refract(d, ns, eta) {
                     None => {
                         r += tr;
@@ -152,7 +166,11 @@ impl<'a> Tracer<'a> {
             }
             self.counts.shadow += 1;
             let origin = p + n * eps;
-            let reach = if dist.is_finite() { (light.position.truncate() / light.position.w - origin).length() } else { dist };
+            let reach = if dist.is_finite() {
+                (light.position.truncate() / light.position.w - origin).length()
+            } else {
+                dist
+            };
             let shadow = self.scene.transmittance(&Ray::new(origin, l), 0.0, reach);
             if shadow == 0.0 {
                 continue;
@@ -162,7 +180,8 @@ impl<'a> Tracer<'a> {
             let h = (l + view).normalize_or_zero();
             let ndh = ns.dot(h);
             if ndh > 0.0 {
-                specular += m.specular.truncate() * light.specular.truncate() * (ndh.powf(m.shininess) * f);
+                specular +=
+                    m.specular.truncate() * light.specular.truncate() * (ndh.powf(m.shininess) * f);
             }
         }
         m.emission.truncate() + ambient_diffuse * (1.0 - m.transmission) + specular

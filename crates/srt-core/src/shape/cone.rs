@@ -25,20 +25,37 @@ impl Cone {
         apex: Vec3,
         apex_radius: Real,
     ) -> Result<Self, InvalidShape> {
-        let ok = base_radius >= 0.0 && apex_radius >= 0.0 && base_radius.is_finite() && apex_radius.is_finite();
+        let ok = base_radius >= 0.0
+            && apex_radius >= 0.0
+            && base_radius.is_finite()
+            && apex_radius.is_finite();
         if !ok || base_radius + apex_radius == 0.0 {
-            return Err(InvalidShape("cone radii must be non-negative, finite and not both zero"));
+            return Err(InvalidShape(
+                "cone radii must be non-negative, finite and not both zero",
+            ));
         }
         let axis = apex - base;
         if !(axis.length() > 0.0) || !axis.is_finite() || !base.is_finite() {
-            return Err(InvalidShape("cone base and apex must be distinct and finite"));
+            return Err(InvalidShape(
+                "cone base and apex must be distinct and finite",
+            ));
         }
         let w = axis.normalize();
         let u = w.any_orthonormal_vector();
         let v = w.cross(u);
-        let frame = Mat4::from_cols(u.extend(0.0), v.extend(0.0), axis.extend(0.0), Vec4::from((base, 1.0)));
-        let to_world = Transform::new(modelview.m * frame).ok_or(InvalidShape("cone under a singular modelview"))?;
-        Ok(Self { to_world, base_radius, apex_radius })
+        let frame = Mat4::from_cols(
+            u.extend(0.0),
+            v.extend(0.0),
+            axis.extend(0.0),
+            Vec4::from((base, 1.0)),
+        );
+        let to_world = Transform::new(modelview.m * frame)
+            .ok_or(InvalidShape("cone under a singular modelview"))?;
+        Ok(Self {
+            to_world,
+            base_radius,
+            apex_radius,
+        })
     }
 
     /// The roots of the infinite cone's quadratic for the object-space ray, and that ray.
@@ -112,13 +129,19 @@ impl Cone {
         }
         let normal = self.to_world.normal(local_n).normalize();
         let u = 0.5 + p.y.atan2(p.x) / (2.0 * std::f64::consts::PI as Real);
-        SurfacePoint { point: ray.at(t), normal, shading_normal: normal, uv: Vec2::new(u, p.z) }
+        SurfacePoint {
+            point: ray.at(t),
+            normal,
+            shading_normal: normal,
+            uv: Vec2::new(u, p.z),
+        }
     }
 
     /// World bounds: the box around both rim circles (conservative).
     pub fn bounds(&self) -> Aabb {
         let r = self.base_radius.max(self.apex_radius);
-        self.to_world.bounds(&Aabb::new(Vec3::new(-r, -r, 0.0), Vec3::new(r, r, 1.0)))
+        self.to_world
+            .bounds(&Aabb::new(Vec3::new(-r, -r, 0.0), Vec3::new(r, r, 1.0)))
     }
 }
 
@@ -130,7 +153,14 @@ mod tests {
     const INF: Real = Real::INFINITY;
 
     fn cylinder() -> Cone {
-        Cone::new(&Transform::IDENTITY, Vec3::ZERO, 1.0, Vec3::new(0.0, 2.0, 0.0), 1.0).unwrap()
+        Cone::new(
+            &Transform::IDENTITY,
+            Vec3::ZERO,
+            1.0,
+            Vec3::new(0.0, 2.0, 0.0),
+            1.0,
+        )
+        .unwrap()
     }
 
     #[test]
@@ -151,9 +181,13 @@ mod tests {
     fn open_ends_and_axis_ray_miss() {
         let c = cylinder();
         // Above the top rim.
-        assert!(c.intersect(&Ray::new(Vec3::new(-5.0, 2.5, 0.0), Vec3::X), 0.0, INF).is_none());
+        assert!(c
+            .intersect(&Ray::new(Vec3::new(-5.0, 2.5, 0.0), Vec3::X), 0.0, INF)
+            .is_none());
         // Along the axis: never meets the side.
-        assert!(c.intersect(&Ray::new(Vec3::new(0.0, -5.0, 0.0), Vec3::Y), 0.0, INF).is_none());
+        assert!(c
+            .intersect(&Ray::new(Vec3::new(0.0, -5.0, 0.0), Vec3::Y), 0.0, INF)
+            .is_none());
     }
 
     #[test]
@@ -164,7 +198,11 @@ mod tests {
         let t = c.intersect(&ray, 0.0, INF).unwrap();
         assert_relative_eq!(t, 4.5, epsilon = 1e-9);
         let n = c.surface(&ray, t).normal;
-        assert_relative_eq!(n.dot(Vec3::new(-1.0, 1.0, 0.0).normalize()), 1.0, epsilon = 1e-9);
+        assert_relative_eq!(
+            n.dot(Vec3::new(-1.0, 1.0, 0.0).normalize()),
+            1.0,
+            epsilon = 1e-9
+        );
         // A ray parallel to a generator line still finds its one hit.
         let par = Ray::new(Vec3::new(-1.5, -1.0, 0.0), Vec3::new(1.0, 1.0, 0.0));
         let t = c.intersect(&par, 0.0, INF).unwrap();

@@ -16,11 +16,19 @@ impl OrientedBox {
     /// A box with `center` and `half_size` in object space, turned by `orientation` (any
     /// invertible matrix; `Mat4::IDENTITY` for none) and placed by `modelview`. Fails for a half
     /// size that is not positive and finite, or a singular matrix.
-    pub fn new(modelview: &Transform, center: Vec3, half_size: Vec3, orientation: Mat4) -> Result<Self, InvalidShape> {
+    pub fn new(
+        modelview: &Transform,
+        center: Vec3,
+        half_size: Vec3,
+        orientation: Mat4,
+    ) -> Result<Self, InvalidShape> {
         if !(half_size.min_element() > 0.0 && half_size.is_finite() && center.is_finite()) {
             return Err(InvalidShape("box half size must be positive and finite"));
         }
-        let m = modelview.m * Mat4::from_translation(center) * orientation * Mat4::from_scale(half_size);
+        let m = modelview.m
+            * Mat4::from_translation(center)
+            * orientation
+            * Mat4::from_scale(half_size);
         let to_world = Transform::new(m).ok_or(InvalidShape("box under a singular transform"))?;
         Ok(Self { to_world })
     }
@@ -71,7 +79,12 @@ impl OrientedBox {
         let normal = self.to_world.normal(local_n).normalize();
         let (a, b) = ((axis + 1) % 3, (axis + 2) % 3);
         let uv = Vec2::new(p[a] * 0.5 + 0.5, p[b] * 0.5 + 0.5);
-        SurfacePoint { point: ray.at(t), normal, shading_normal: normal, uv }
+        SurfacePoint {
+            point: ray.at(t),
+            normal,
+            shading_normal: normal,
+            uv,
+        }
     }
 
     /// World bounds.
@@ -125,7 +138,9 @@ mod tests {
     #[test]
     fn degenerate_box_is_rejected() {
         let t = Transform::IDENTITY;
-        assert!(OrientedBox::new(&t, Vec3::ZERO, Vec3::new(1.0, 0.0, 1.0), Mat4::IDENTITY).is_err());
+        assert!(
+            OrientedBox::new(&t, Vec3::ZERO, Vec3::new(1.0, 0.0, 1.0), Mat4::IDENTITY).is_err()
+        );
         assert!(OrientedBox::new(&t, Vec3::ZERO, Vec3::ONE, Mat4::ZERO).is_err());
     }
 }

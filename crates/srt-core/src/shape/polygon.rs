@@ -49,17 +49,28 @@ impl Polygon {
         }
         let area2 = newell.length();
         if !(area2 > 64.0 * Real::EPSILON * size * size) {
-            return Err(InvalidShape("polygon has zero area (collinear or repeated vertices)"));
+            return Err(InvalidShape(
+                "polygon has zero area (collinear or repeated vertices)",
+            ));
         }
         let normal = newell / area2;
         let offset = normal.dot(vertices[0]);
-        let off_plane = vertices.iter().map(|v| (normal.dot(*v) - offset).abs()).fold(0.0, Real::max);
+        let off_plane = vertices
+            .iter()
+            .map(|v| (normal.dot(*v) - offset).abs())
+            .fold(0.0, Real::max);
         if off_plane > PLANARITY_TOLERANCE * size {
             return Err(InvalidShape("polygon is not planar"));
         }
         let u_axis = normal.any_orthonormal_vector();
         let v_axis = normal.cross(u_axis);
-        Ok(Self { vertices, normal, bounds, u_axis, v_axis })
+        Ok(Self {
+            vertices,
+            normal,
+            bounds,
+            u_axis,
+            v_axis,
+        })
     }
 
     /// The world-space vertices.
@@ -105,7 +116,11 @@ impl Polygon {
             if (prev.y > 0.0) != (cur.y > 0.0) {
                 // Canonical order: `lo` is the endpoint at or below the x axis, so both polygons
                 // that share this edge compute the same number.
-                let (lo, hi) = if prev.y > 0.0 { (cur, prev) } else { (prev, cur) };
+                let (lo, hi) = if prev.y > 0.0 {
+                    (cur, prev)
+                } else {
+                    (prev, cur)
+                };
                 if lo.x * hi.y - hi.x * lo.y > 0.0 {
                     inside = !inside;
                 }
@@ -152,7 +167,12 @@ mod tests {
     #[test]
     fn ccw_front_normal_and_hit() {
         // Counter-clockwise seen from +y.
-        let p = poly(&[(0.0, 0.0, 0.0), (0.0, 0.0, 1.0), (1.0, 0.0, 1.0), (1.0, 0.0, 0.0)]);
+        let p = poly(&[
+            (0.0, 0.0, 0.0),
+            (0.0, 0.0, 1.0),
+            (1.0, 0.0, 1.0),
+            (1.0, 0.0, 0.0),
+        ]);
         assert_relative_eq!(p.normal().y, 1.0);
         assert_eq!(p.intersect(&down_at(0.5, 0.5), 0.0, INF), Some(5.0));
         assert_eq!(p.intersect(&down_at(1.5, 0.5), 0.0, INF), None);
@@ -190,7 +210,12 @@ mod tests {
 
     #[test]
     fn ray_in_plane_and_parallel_ray_miss() {
-        let p = poly(&[(0.0, 0.0, 0.0), (0.0, 0.0, 1.0), (1.0, 0.0, 1.0), (1.0, 0.0, 0.0)]);
+        let p = poly(&[
+            (0.0, 0.0, 0.0),
+            (0.0, 0.0, 1.0),
+            (1.0, 0.0, 1.0),
+            (1.0, 0.0, 0.0),
+        ]);
         let in_plane = Ray::new(Vec3::new(-1.0, 0.0, 0.5), Vec3::X);
         assert!(p.intersect(&in_plane, 0.0, INF).is_none());
     }
@@ -200,7 +225,11 @@ mod tests {
         let t = Transform::IDENTITY;
         assert!(Polygon::new(&t, &[Vec3::ZERO, Vec3::X]).is_err());
         assert!(Polygon::new(&t, &[Vec3::ZERO, Vec3::X, Vec3::X * 2.0]).is_err());
-        assert!(Polygon::new(&t, &[Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::new(1.0, 1.0, 0.5)]).is_err());
+        assert!(Polygon::new(
+            &t,
+            &[Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::new(1.0, 1.0, 0.5)]
+        )
+        .is_err());
         assert!(Polygon::new(&t, &[Vec3::ZERO, Vec3::X, Vec3::new(Real::NAN, 0.0, 0.0)]).is_err());
     }
 
@@ -222,8 +251,20 @@ mod tests {
                 // Every tile's outline has a vertex at the middle of each side, so neighbours
                 // share whole edges (no T-junctions, which no method can make watertight).
                 if (i + j) % 3 == 0 {
-                    tiles.push(vec![q(0.0, 0.0), q(0.0, 0.5), q(0.0, 1.0), q(0.5, 1.0), q(1.0, 1.0)]);
-                    tiles.push(vec![q(0.0, 0.0), q(1.0, 1.0), q(1.0, 0.5), q(1.0, 0.0), q(0.5, 0.0)]);
+                    tiles.push(vec![
+                        q(0.0, 0.0),
+                        q(0.0, 0.5),
+                        q(0.0, 1.0),
+                        q(0.5, 1.0),
+                        q(1.0, 1.0),
+                    ]);
+                    tiles.push(vec![
+                        q(0.0, 0.0),
+                        q(1.0, 1.0),
+                        q(1.0, 0.5),
+                        q(1.0, 0.0),
+                        q(0.5, 0.0),
+                    ]);
                 } else if (i + j) % 3 == 1 {
                     // Concave L-shape plus its missing square.
                     tiles.push(vec![
@@ -251,17 +292,30 @@ mod tests {
                 }
             }
         }
-        let polys: Vec<Polygon> = tiles.iter().map(|v| Polygon::new(&tilt, v).unwrap()).collect();
+        let polys: Vec<Polygon> = tiles
+            .iter()
+            .map(|v| Polygon::new(&tilt, v).unwrap())
+            .collect();
         let eye = tilt.point(Vec3::new(1.3, 7.0, 2.1));
         let steps = 32;
         let mut rays = 0;
         for a in 1..(steps * n) {
             for b in 1..(steps * n) {
                 // Grid spacing 1/32: lands exactly on every tile edge, half-way mark and vertex.
-                let target = tilt.point(Vec3::new(a as Real / steps as Real, 0.0, b as Real / steps as Real));
+                let target = tilt.point(Vec3::new(
+                    a as Real / steps as Real,
+                    0.0,
+                    b as Real / steps as Real,
+                ));
                 let ray = Ray::new(eye, target - eye);
-                let hits = polys.iter().filter(|p| p.intersect(&ray, 0.0, INF).is_some()).count();
-                assert_eq!(hits, 1, "ray through grid point ({a}, {b}) hit {hits} polygons");
+                let hits = polys
+                    .iter()
+                    .filter(|p| p.intersect(&ray, 0.0, INF).is_some())
+                    .count();
+                assert_eq!(
+                    hits, 1,
+                    "ray through grid point ({a}, {b}) hit {hits} polygons"
+                );
                 rays += 1;
             }
         }

@@ -20,18 +20,27 @@ impl Sphere {
     /// A sphere of `radius` about `center`, both in the object space that `modelview` maps to
     /// the world. Fails for a radius that is not positive and finite, or a singular transform.
     pub fn new(modelview: &Transform, center: Vec3, radius: Real) -> Result<Self, InvalidShape> {
-        if !(radius > 0.0 && radius.is_finite()) || !center.is_finite() {
+        if !(radius > 0.0 && radius.is_finite() && center.is_finite()) {
             return Err(InvalidShape("sphere radius must be positive and finite"));
         }
         if Transform::new(modelview.m).is_none() {
             return Err(InvalidShape("sphere under a singular modelview"));
         }
         if let Some(scale) = modelview.uniform_scale() {
-            return Ok(Self { center: modelview.point(center), radius: radius * scale, ellipsoid: None });
+            return Ok(Self {
+                center: modelview.point(center),
+                radius: radius * scale,
+                ellipsoid: None,
+            });
         }
         let local = Mat4::from_translation(center) * Mat4::from_scale(Vec3::splat(radius));
-        let t = Transform::new(modelview.m * local).ok_or(InvalidShape("sphere under a singular modelview"))?;
-        Ok(Self { center: t.point(Vec3::ZERO), radius: 1.0, ellipsoid: Some(Box::new(t)) })
+        let t = Transform::new(modelview.m * local)
+            .ok_or(InvalidShape("sphere under a singular modelview"))?;
+        Ok(Self {
+            center: t.point(Vec3::ZERO),
+            radius: 1.0,
+            ellipsoid: Some(Box::new(t)),
+        })
     }
 
     /// The world-space centre.
@@ -55,7 +64,11 @@ impl Sphere {
 
     #[inline]
     fn roots(&self, ray: &Ray) -> Option<(Real, Real)> {
-        let (center, r) = if self.ellipsoid.is_some() { (Vec3::ZERO, 1.0) } else { (self.center, self.radius) };
+        let (center, r) = if self.ellipsoid.is_some() {
+            (Vec3::ZERO, 1.0)
+        } else {
+            (self.center, self.radius)
+        };
         let f = ray.origin - center;
         let a = ray.dir.length_squared();
         let h = f.dot(ray.dir);
@@ -92,18 +105,30 @@ impl Sphere {
                 (tr.normal(local).normalize(), local.normalize())
             }
         };
-        SurfacePoint { point, normal, shading_normal: normal, uv: spherical_uv(local) }
+        SurfacePoint {
+            point,
+            normal,
+            shading_normal: normal,
+            uv: spherical_uv(local),
+        }
     }
 
     /// World bounds.
     pub fn bounds(&self) -> Aabb {
         match &self.ellipsoid {
-            None => Aabb::new(self.center - Vec3::splat(self.radius), self.center + Vec3::splat(self.radius)),
+            None => Aabb::new(
+                self.center - Vec3::splat(self.radius),
+                self.center + Vec3::splat(self.radius),
+            ),
             Some(t) => {
                 // Exact bounds of a transformed unit sphere: the half extent along axis i is the
                 // length of row i of the linear part.
                 let m = t.m;
-                let half = Vec3::new(m.row(0).truncate().length(), m.row(1).truncate().length(), m.row(2).truncate().length());
+                let half = Vec3::new(
+                    m.row(0).truncate().length(),
+                    m.row(1).truncate().length(),
+                    m.row(2).truncate().length(),
+                );
                 Aabb::new(self.center - half, self.center + half)
             }
         }

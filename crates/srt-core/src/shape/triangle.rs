@@ -23,7 +23,11 @@ pub struct Triangle {
 impl Triangle {
     /// A triangle from object-space vertices and optional attributes under `modelview`.
     /// Fails for non-finite vertices or zero area.
-    pub fn new(modelview: &Transform, p: [Vec3; 3], attributes: TriangleAttributes) -> Result<Self, InvalidShape> {
+    pub fn new(
+        modelview: &Transform,
+        p: [Vec3; 3],
+        attributes: TriangleAttributes,
+    ) -> Result<Self, InvalidShape> {
         let p = p.map(|v| modelview.point(v));
         if !p.iter().all(|v| v.is_finite()) {
             return Err(InvalidShape("triangle vertices must be finite"));
@@ -38,7 +42,9 @@ impl Triangle {
             Some(n) => {
                 let n = n.map(|n| modelview.normal(n).normalize_or_zero());
                 if n.iter().any(|n| *n == Vec3::ZERO || !n.is_finite()) {
-                    return Err(InvalidShape("triangle vertex normals must be non-zero and finite"));
+                    return Err(InvalidShape(
+                        "triangle vertex normals must be non-zero and finite",
+                    ));
                 }
                 Some(n)
             }
@@ -48,8 +54,12 @@ impl Triangle {
                 return Err(InvalidShape("triangle texture coordinates must be finite"));
             }
         }
-        let attributes = TriangleAttributes { normals, uvs: attributes.uvs };
-        let attributes = (attributes != TriangleAttributes::default()).then(|| Box::new(attributes));
+        let attributes = TriangleAttributes {
+            normals,
+            uvs: attributes.uvs,
+        };
+        let attributes =
+            (attributes != TriangleAttributes::default()).then(|| Box::new(attributes));
         Ok(Self { p, attributes })
     }
 
@@ -79,7 +89,9 @@ impl Triangle {
         let (mut u, mut v, mut w) = (cx * by - cy * bx, ax * cy - ay * cx, bx * ay - by * ax);
         if cfg!(feature = "single") && (u == 0.0 || v == 0.0 || w == 0.0) {
             // Woop et al.'s fallback: an edge function that rounds to zero is redone in f64.
-            let e = |px: Real, py: Real, qx: Real, qy: Real| (px as f64 * qy as f64 - py as f64 * qx as f64) as Real;
+            let e = |px: Real, py: Real, qx: Real, qy: Real| {
+                (px as f64 * qy as f64 - py as f64 * qx as f64) as Real
+            };
             (u, v, w) = (e(cx, cy, bx, by), e(ax, ay, cx, cy), e(bx, by, ax, ay));
         }
         if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
@@ -109,7 +121,9 @@ impl Triangle {
             Some((_, b0, b1, b2)) => (b0, b1, b2),
             None => (1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0),
         };
-        let mut normal = (self.p[1] - self.p[0]).cross(self.p[2] - self.p[0]).normalize();
+        let mut normal = (self.p[1] - self.p[0])
+            .cross(self.p[2] - self.p[0])
+            .normalize();
         let mut shading_normal = normal;
         let mut uv = Vec2::new(b1, b2);
         if let Some(attr) = &self.attributes {
@@ -126,7 +140,12 @@ impl Triangle {
                 uv = t[0] * b0 + t[1] * b1 + t[2] * b2;
             }
         }
-        SurfacePoint { point: ray.at(t), normal, shading_normal, uv }
+        SurfacePoint {
+            point: ray.at(t),
+            normal,
+            shading_normal,
+            uv,
+        }
     }
 
     /// World bounds.
@@ -143,7 +162,12 @@ mod tests {
     const INF: Real = Real::INFINITY;
 
     fn tri(attributes: TriangleAttributes) -> Triangle {
-        Triangle::new(&Transform::IDENTITY, [Vec3::ZERO, Vec3::X, Vec3::Y], attributes).unwrap()
+        Triangle::new(
+            &Transform::IDENTITY,
+            [Vec3::ZERO, Vec3::X, Vec3::Y],
+            attributes,
+        )
+        .unwrap()
     }
 
     #[test]
@@ -160,8 +184,15 @@ mod tests {
 
     #[test]
     fn smooth_normals_interpolate() {
-        let n = [Vec3::new(-1.0, -1.0, 1.0), Vec3::new(1.0, 0.0, 1.0), Vec3::new(0.0, 1.0, 1.0)];
-        let t = tri(TriangleAttributes { normals: Some(n), uvs: Some([Vec2::ZERO, Vec2::X, Vec2::Y]) });
+        let n = [
+            Vec3::new(-1.0, -1.0, 1.0),
+            Vec3::new(1.0, 0.0, 1.0),
+            Vec3::new(0.0, 1.0, 1.0),
+        ];
+        let t = tri(TriangleAttributes {
+            normals: Some(n),
+            uvs: Some([Vec2::ZERO, Vec2::X, Vec2::Y]),
+        });
         // At vertex 1 the shading normal is vertex 1's normal.
         let ray = Ray::new(Vec3::new(1.0 - 2e-6, 1e-6, 1.0), Vec3::new(0.0, 0.0, -1.0));
         let s = t.surface(&ray, t.intersect(&ray, 0.0, INF).unwrap());
@@ -171,9 +202,18 @@ mod tests {
 
     #[test]
     fn shared_edge_is_watertight() {
-        let a = Triangle::new(&Transform::IDENTITY, [Vec3::ZERO, Vec3::X, Vec3::Y], Default::default()).unwrap();
-        let b = Triangle::new(&Transform::IDENTITY, [Vec3::X, Vec3::new(1.0, 1.0, 0.0), Vec3::Y], Default::default())
-            .unwrap();
+        let a = Triangle::new(
+            &Transform::IDENTITY,
+            [Vec3::ZERO, Vec3::X, Vec3::Y],
+            Default::default(),
+        )
+        .unwrap();
+        let b = Triangle::new(
+            &Transform::IDENTITY,
+            [Vec3::X, Vec3::new(1.0, 1.0, 0.0), Vec3::Y],
+            Default::default(),
+        )
+        .unwrap();
         // Inner points of the shared edge (its ends are corners of the square, where a ray may
         // rightly pass outside both).
         for i in 1..100 {
@@ -187,8 +227,13 @@ mod tests {
     #[test]
     fn degenerate_triangle_is_rejected() {
         let t = Transform::IDENTITY;
-        assert!(Triangle::new(&t, [Vec3::ZERO, Vec3::X, Vec3::X * 2.0], Default::default()).is_err());
-        let zero_normal = TriangleAttributes { normals: Some([Vec3::ZERO; 3]), uvs: None };
+        assert!(
+            Triangle::new(&t, [Vec3::ZERO, Vec3::X, Vec3::X * 2.0], Default::default()).is_err()
+        );
+        let zero_normal = TriangleAttributes {
+            normals: Some([Vec3::ZERO; 3]),
+            uvs: None,
+        };
         assert!(Triangle::new(&t, [Vec3::ZERO, Vec3::X, Vec3::Y], zero_normal).is_err());
     }
 }

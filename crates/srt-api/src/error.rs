@@ -1,0 +1,51 @@
+use thiserror::Error;
+
+/// An API error, with OpenGL's codes. A call that fails changes nothing; the first error is
+/// also kept in the context until [`crate::Context::get_error`] takes it (GL's sticky flag).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Error)]
+pub enum ApiError {
+    /// An enum argument is not one of the allowed values.
+    #[error("invalid enum")]
+    InvalidEnum,
+    /// A numeric argument is out of range or degenerate (zero radius, NaN, collinear polygon).
+    #[error("invalid value")]
+    InvalidValue,
+    /// The call is not allowed in the current state (a shape outside begin/end scene, nesting).
+    #[error("invalid operation")]
+    InvalidOperation,
+    /// A push on a full matrix stack.
+    #[error("stack overflow")]
+    StackOverflow,
+    /// A pop of the last matrix on a stack.
+    #[error("stack underflow")]
+    StackUnderflow,
+    /// Memory could not be had.
+    #[error("out of memory")]
+    OutOfMemory,
+}
+
+impl ApiError {
+    /// The OpenGL code: `INVALID_ENUM` 0x0500 … `OUT_OF_MEMORY` 0x0505.
+    pub fn code(self) -> u32 {
+        match self {
+            ApiError::InvalidEnum => 0x0500,
+            ApiError::InvalidValue => 0x0501,
+            ApiError::InvalidOperation => 0x0502,
+            ApiError::StackOverflow => 0x0503,
+            ApiError::StackUnderflow => 0x0504,
+            ApiError::OutOfMemory => 0x0505,
+        }
+    }
+}
+
+impl From<std::collections::TryReserveError> for ApiError {
+    fn from(_: std::collections::TryReserveError) -> Self {
+        ApiError::OutOfMemory
+    }
+}
+
+impl From<srt_core::shape::InvalidShape> for ApiError {
+    fn from(_: srt_core::shape::InvalidShape) -> Self {
+        ApiError::InvalidValue
+    }
+}

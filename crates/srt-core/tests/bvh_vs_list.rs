@@ -1,0 +1,118 @@
+//! The BVH agrees with the plain list on closest hits and shadow queries, for random rays in
+//! random scenes of every shape kind.
+
+use proptest::prelude::*;
+use srt_core::material::Material;
+use srt_core::math::{Mat4, Ray, Real, Transform, Vec3};
+use srt_core::scene::{Scene, SceneParts};
+use srt_core::shape::{Cone, OrientedBox, Polygon, Shape, Sphere, Triangle, TriangleAttributes};
+
+fn v3() -> impl Strategy<Value = Vec3> {
+    (
+        -10.0..10.0 as Real,
+        -10.0..10.0 as Real,
+        -10.0..10.0 as Real,
+    )
+        .prop_map(|(x, y, z)| Vec3::new(x, y, z))
+}
+
+fn small() -> impl Strategy<Value = Vec3> {
+    (-1.5..1.5 as Real, -1.5..1.5 as Real, -1.5..1.5 as Real)
+        .prop_map(|(x, y, z)| Vec3::new(x, y, z))
+}
+
+/// One random shape of a random kind, or `None` when the random input was degenerate.
+fn shape() -> impl Strategy<Value = Option<Shape>> {
+    (
+        0..6u8,
+        v3(),
+        small(),
+        small(),
+        small(),
+        0.05..1.5 as Real,
+        0.0..1.0 as Real,
+        0.0..6.3 as Real,
+    )
+        .prop_map(|(kind, c, a, b, e, r, r2, angle)| {
+            let id = Transform::IDENTITY;
+            match kind {
+                0 => Sphere::new(&id, c, r).ok().map(Shape::Sphere),
+                1 => {
+                    let m = Mat4::from_translation(c)
+                        * Mat4::from_rotation_z(angle)
+                        * Mat4::from_scale(Vec3::new(1.0, 0.3 + r2, 0.7));
+                    Sphere::new(&Transform::new(m)?, Vec3::ZERO, r)
+                        .ok()
+                        .map(Shape::Sphere)
+                }
+                2 => {
+                    // A star-shaped (concave) polygon in a random plane.
+                    let n = (a.normalize_or_zero() + Vec3::splat(1e-3)).normalize();
+                    let u = n.any_orthonormal_vector();
+                    let w = n.cross(u);
+                    let pts: Vec<Vec3> = (0..7)
+                        .map(|k| {
+                            let t = k as Real / 7.0 * std::f64::consts::TAU as Real;
+                            let rad = if k % 2 == 0 { r } else { r * (0.3 + 0.5 * r2) };
+                            c + (u * t.cos() + w * t.sin()) * rad
+                        })
+                        .collect();
+                    Polygon::new(&id, &pts)
+                        .ok()
+                        .map(|p| Shape::Polygon(Box::new(p)))
+                }
+                3 => OrientedBox::new(
+                    &id,
+                    c,
+                    a.abs() + Vec3::splat(0.05),
+                    Mat4::from_rotation_y(angle),
+                )
+                .ok()
+                .map(|b| Shape::Box(Box::new(b))),
+                4 => Triangle::new(&id, [c, c + a, c + b], TriangleAttributes::default())
+                    .ok()
+                    .map(Shape::Triangle),
+                _ => Cone::new(&id, c, r, c + e * 2.0, r * r2)
+                    .ok()
+                    .map(|k| Shape::Cone(Box::new(k))),
+            }
+        })
+}
+
+fn scene(shapes: Vec<Option<Shape>>, transmissions: Vec<Real>) -> Scene {
+    let mut parts = SceneParts::default();
+    for (s, t) in shapes.into_iter().flatten().zip(transmissions) {
+        let m = parts.add_material(Material {
+            transmission: t,
+            ..Material::default()
+        });
+        parts.add_shape(s, m);
+    }
+    Scene::new(parts)
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    #[test]
+    fn closest_hit_and_shadows_agree(
+        shapes in prop::collection::vec(shape(), 1..120),
+        transmissions in prop::collection::vec(prop_oneof![Just(0.0 as Real), 0.1..0.9 as Real], 120),
+        rays in prop::collection::vec((v3(), v3(), 0.5..30.0 as Real), 64),
+    ) {
+        let scene = scene(shapes, transmissions);
+        for (o, target, t_max) in rays {
+            let dir = target - o;
+            if dir.length() < 1e-3 { continue; }
+            let ray = Ray::new(o, dir.normalize());
+            let a = scene.intersect(&ray, 0.0, Real::INFINITY);
+            let b = scene.intersect_reference(&ray, 0.0, Real::INFINITY);
+            prop_assert_eq!(a, b, "closest hit differs for {:?}", ray);
+            let sa = scene.transmittance(&ray, 0.0, t_max);
+            let sb = scene.transmittance_reference(&ray, 0.0, t_max);
+            prop_assert!((sa - sb).abs() <= 1e-5 * sb.max(1.0), "transmittance {} vs {}", sa, sb);
+            let occluded = scene.intersect_reference(&ray, 0.0, t_max).is_some();
+            prop_assert_eq!(scene.occluded(&ray, 0.0, t_max), occluded);
+        }
+    }
+}

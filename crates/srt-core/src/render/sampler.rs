@@ -34,7 +34,6 @@ pub enum Sampling {
     },
 }
 
-
 impl Sampling {
     /// The sub-pixel offsets in [0, 1)² of pixel number `pixel` for the grid-type modes;
     /// `Adaptive` returns its super-sampling grid.

@@ -647,6 +647,11 @@ impl Context {
         self.check(r)
     }
 
+    /// The clear colour.
+    pub fn clear_value(&self) -> Rgba {
+        self.clear_color
+    }
+
     /// Super sampling on or off (off by default, as in the seed).
     pub fn super_sampling_enabled(&mut self, on: bool) -> ApiResult {
         let r = self.outside_primitive().map(|_| self.super_sampling = on);

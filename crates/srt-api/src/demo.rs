@@ -22,13 +22,15 @@ fn rgba(r: Real, g: Real, b: Real, a: Real) -> Rgba {
 fn setup(ctx: &mut Context) -> ApiResult {
     let (w, h) = ctx.size();
     ctx.perspective(45.0, w as Real / h as Real, 1.0)?;
-    ctx.clear_color(rgba(0.05, 0.05, 0.05, 1.0))?;
+    // The C programs pass these as float literals (0.05f): use the same values.
+    let f = |v: f32| v as Real;
+    ctx.clear_color(rgba(f(0.05), f(0.05), f(0.05), 1.0))?;
     ctx.begin_scene()?;
     ctx.matrix_mode(MatrixMode::Projection)?;
     ctx.translate(0.0, 0.0, 4.5)?; // move camera 4.5 units back
     ctx.matrix_mode(MatrixMode::ModelView)?;
     ctx.load_identity()?;
-    ctx.light_ambient(rgba(0.065, 0.065, 0.065, 0.15))?;
+    ctx.light_ambient(rgba(f(0.065), f(0.065), f(0.065), f(0.15)))?;
     ctx.light_diffuse(rgba(0.35, 0.35, 0.35, 0.35))?;
     ctx.light_specular(rgba(0.25, 0.25, 0.25, 0.85))?;
     ctx.light_position(Vec4::new(-1.0, 1.1, -0.75, 1.0))

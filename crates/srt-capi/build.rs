@@ -1,0 +1,30 @@
+//! Generates the C header with cbindgen into OUT_DIR; with SRT_UPDATE_HEADER set, also writes
+//! it to include/srt.h (the checked-in copy, which a test keeps current).
+
+use std::path::PathBuf;
+
+fn main() {
+    println!("cargo:rerun-if-changed=src");
+    println!("cargo:rerun-if-changed=cbindgen.toml");
+    println!("cargo:rerun-if-env-changed=SRT_UPDATE_HEADER");
+    let crate_dir =
+        PathBuf::from(std::env::var("CARGO_MANIFEST_DIR").expect("cargo sets CARGO_MANIFEST_DIR"));
+    let out = PathBuf::from(std::env::var("OUT_DIR").expect("cargo sets OUT_DIR")).join("srt.h");
+    let config = cbindgen::Config::from_file(crate_dir.join("cbindgen.toml"))
+        .expect("cbindgen.toml is valid");
+    match cbindgen::Builder::new()
+        .with_crate(&crate_dir)
+        .with_config(config)
+        .generate()
+    {
+        Ok(bindings) => {
+            bindings.write_to_file(&out);
+            if std::env::var_os("SRT_UPDATE_HEADER").is_some() {
+                bindings.write_to_file(crate_dir.join("include/srt.h"));
+            }
+        }
+        // A header that cannot be generated is reported by the header test, not here: the
+        // library itself still builds.
+        Err(e) => println!("cargo:warning=cbindgen could not generate srt.h: {e}"),
+    }
+}

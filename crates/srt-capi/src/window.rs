@@ -1,0 +1,197 @@
+//! The window that shows an image as it renders (minifb over X11, loaded at run time).
+//!
+//! [`Window::open`] makes a real window when a display is there and `SRT_HEADLESS` is not set;
+//! otherwise it is headless: an off-screen buffer of the same size, so the same program still
+//! runs (and saves images) on a server. [`render_into`] renders a context's scene while the
+//! window shows each tile as it finishes. Esc or the close button closes the window.
+//!
+//! ```no_run
+//! use srt::window::{render_into, Window};
+//! let mut ctx = srt_api::Context::with_size(320, 240).unwrap();
+//! srt_api::demo::original_demo(&mut ctx).unwrap();
+//! let mut window = Window::open("demo", 320, 240);
+//! let out = render_into(&mut window, &mut ctx).unwrap();
+//! window.wait_close();
+//! ```
+
+use srt_api::{ApiResult, Context};
+use srt_core::image::{quantize, Image};
+use srt_core::render::{RenderOutput, Tile};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Mutex;
+use std::time::Duration;
+
+/// A window, or its headless stand-in.
+pub struct Window {
+    handle: Option<minifb::Window>,
+    buffer: Vec<u32>,
+    width: usize,
+    height: usize,
+    why_headless: Option<String>,
+}
+
+impl std::fmt::Debug for Window {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Window")
+            .field("width", &self.width)
+            .field("height", &self.height)
+            .field("headless", &self.why_headless)
+            .finish()
+    }
+}
+
+/// 0RGB, as minifb wants it, from a linear pixel shown as it is.
+#[inline]
+fn pack(p: [f32; 4]) -> u32 {
+    (u32::from(quantize(p[0])) << 16) | (u32::from(quantize(p[1])) << 8) | u32::from(quantize(p[2]))
+}
+
+impl Window {
+    /// Opens a window of `width`×`height` titled `title`, or a headless buffer when there is no
+    /// display, `SRT_HEADLESS` is set, or the window cannot be made.
+    pub fn open(title: &str, width: u32, height: u32) -> Window {
+        let (w, h) = (width as usize, height as usize);
+        let mut window = Window {
+            handle: None,
+            buffer: vec![0; w * h],
+            width: w,
+            height: h,
+            why_headless: None,
+        };
+        if std::env::var_os("SRT_HEADLESS").is_some() {
+            window.why_headless = Some("SRT_HEADLESS is set".into());
+        } else if std::env::var_os("DISPLAY").is_none()
+            && std::env::var_os("WAYLAND_DISPLAY").is_none()
+        {
+            window.why_headless = Some("no display (DISPLAY is not set)".into());
+        } else {
+            match minifb::Window::new(title, w, h, minifb::WindowOptions::default()) {
+                Ok(mut handle) => {
+                    handle.set_target_fps(60);
+                    window.handle = Some(handle);
+                    window.present();
+                }
+                Err(e) => window.why_headless = Some(format!("cannot open a window: {e}")),
+            }
+        }
+        window
+    }
+
+    /// Why the window is headless, or `None` for a real window.
+    pub fn headless_reason(&self) -> Option<&str> {
+        self.why_headless.as_deref()
+    }
+
+    /// The size in pixels.
+    pub fn size(&self) -> (u32, u32) {
+        (self.width as u32, self.height as u32)
+    }
+
+    /// True while a real window is open (false once the user closed it, pressed Esc, or for a
+    /// headless one).
+    pub fn is_open(&self) -> bool {
+        self.handle
+            .as_ref()
+            .is_some_and(|h| h.is_open() && !h.is_key_down(minifb::Key::Escape))
+    }
+
+    /// Copies a whole image into the window's buffer (shown at the next `present`). An image of
+    /// another size is drawn from the top-left corner and clipped.
+    pub fn set_image(&mut self, image: &Image) {
+        let (w, h) = (
+            self.width.min(image.width() as usize),
+            self.height.min(image.height() as usize),
+        );
+        for y in 0..h {
+            for x in 0..w {
+                self.buffer[y * self.width + x] = pack(image.pixel(x as u32, y as u32));
+            }
+        }
+    }
+
+    /// Shows the buffer and handles input.
+    pub fn present(&mut self) {
+        if let Some(h) = self.handle.as_mut() {
+            if h.update_with_buffer(&self.buffer, self.width, self.height)
+                .is_err()
+            {
+                self.handle = None;
+                self.why_headless = Some("the window went away".into());
+            }
+        }
+    }
+
+    /// Handles input without redrawing much (minifb redraws the last buffer).
+    pub fn poll(&mut self) {
+        self.present();
+    }
+
+    /// Keeps the window up until the user closes it (returns at once when headless).
+    pub fn wait_close(&mut self) {
+        while self.is_open() {
+            self.present();
+            std::thread::sleep(Duration::from_millis(15));
+        }
+    }
+
+    /// Closes the window (it becomes headless).
+    pub fn close(&mut self) {
+        self.handle = None;
+        self.why_headless = Some("closed".into());
+    }
+}
+
+fn copy_tile(buffer: &mut [u32], width: usize, tile: &Tile) {
+    for row in 0..tile.height as usize {
+        for col in 0..tile.width as usize {
+            let p = tile.pixels[row * tile.width as usize + col];
+            buffer[(tile.y as usize + row) * width + tile.x as usize + col] = pack(p);
+        }
+    }
+}
+
+/// Renders `ctx`'s scene, showing each tile in `window` as soon as it is done, and the whole
+/// image at the end. Headless, it just renders.
+pub fn render_into(window: &mut Window, ctx: &mut Context) -> ApiResult<RenderOutput> {
+    if window.handle.is_none() {
+        let out = ctx.render()?;
+        window.set_image(&out.image);
+        return Ok(out);
+    }
+    let (w, h) = (window.width, window.height);
+    let shared = Mutex::new(std::mem::take(&mut window.buffer));
+    let done = AtomicBool::new(false);
+    let result = std::thread::scope(|s| {
+        let worker = s.spawn(|| {
+            let out = ctx.render_with(&|tile: &Tile, _, _| {
+                if tile.x as usize + tile.width as usize <= w
+                    && tile.y as usize + tile.height as usize <= h
+                {
+                    let mut buf = shared.lock().unwrap_or_else(|e| e.into_inner());
+                    copy_tile(&mut buf, w, tile);
+                }
+            });
+            done.store(true, Ordering::Release);
+            out
+        });
+        // The window lives on this thread: redraw while the worker renders.
+        while !done.load(Ordering::Acquire) {
+            {
+                let buf = shared.lock().unwrap_or_else(|e| e.into_inner());
+                if let Some(handle) = window.handle.as_mut() {
+                    let _ = handle.update_with_buffer(&buf, w, h);
+                }
+            }
+            std::thread::sleep(Duration::from_millis(30));
+        }
+        worker.join()
+    });
+    window.buffer = shared.into_inner().unwrap_or_else(|e| e.into_inner());
+    let out = match result {
+        Ok(r) => r?,
+        Err(panic) => std::panic::resume_unwind(panic),
+    };
+    window.set_image(&out.image);
+    window.present();
+    Ok(out)
+}

@@ -1,0 +1,215 @@
+//! The C API from C: the header compiles cleanly as C89/C99/C11 and C++, is current, and the
+//! example programs in examples/c build against both libsrt.a and libsrt.so, run headless, and
+//! produce the same bytes as the Rust API; the error and memory programs pass.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .unwrap()
+}
+
+fn include_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("include")
+}
+
+/// target/<profile>/deps, where `cargo test` leaves libsrt.a and libsrt.so built from the
+/// same sources as this test (target/<profile> itself may hold older ones from `cargo build`).
+fn lib_dir() -> PathBuf {
+    std::env::current_exe()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+fn cc() -> String {
+    std::env::var("CC").unwrap_or_else(|_| "cc".into())
+}
+
+fn out_dir() -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("c_programs");
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn precision_flags() -> Vec<&'static str> {
+    if cfg!(feature = "single") {
+        vec!["-DSRT_SINGLE"]
+    } else {
+        vec![]
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Link {
+    Static,
+    Shared,
+}
+
+/// Compiles examples/c/NAME.c against the library, warnings as errors.
+fn build(name: &str, link: Link) -> PathBuf {
+    let src = repo().join("examples/c").join(format!("{name}.c"));
+    let exe = out_dir().join(format!("{name}-{link:?}"));
+    let lib = lib_dir();
+    let mut cmd = Command::new(cc());
+    cmd.args([
+        "-std=c89",
+        "-Wall",
+        "-Wextra",
+        "-pedantic",
+        "-Werror",
+        "-O1",
+    ])
+    .args(precision_flags());
+    cmd.arg("-I")
+        .arg(include_dir())
+        .arg(&src)
+        .arg("-o")
+        .arg(&exe);
+    match link {
+        Link::Static => {
+            let a = lib.join("libsrt.a");
+            assert!(
+                a.exists(),
+                "{} is missing: cargo builds it with the tests",
+                a.display()
+            );
+            cmd.arg(a).args(["-lpthread", "-ldl", "-lm"]);
+        }
+        Link::Shared => {
+            assert!(lib.join("libsrt.so").exists());
+            cmd.arg("-L")
+                .arg(&lib)
+                .arg("-lsrt")
+                .arg(format!("-Wl,-rpath,{}", lib.display()));
+        }
+    }
+    let out = cmd.output().expect("a C compiler (cc) runs");
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    exe
+}
+
+fn run(exe: &Path, args: &[&Path]) -> String {
+    // cargo's LD_LIBRARY_PATH may name target/<profile>, whose libsrt.so can be an older or
+    // other-precision build: load the one this test was built with.
+    let out = Command::new(exe)
+        .args(args)
+        .env("SRT_HEADLESS", "1")
+        .env("LD_LIBRARY_PATH", lib_dir())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{} failed:\n{}{}",
+        exe.display(),
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+#[test]
+fn header_is_current() {
+    let generated = std::fs::read_to_string(Path::new(env!("OUT_DIR")).join("srt.h")).unwrap();
+    let checked_in = std::fs::read_to_string(include_dir().join("srt.h")).unwrap();
+    assert!(
+        generated == checked_in,
+        "include/srt.h is stale: run `SRT_UPDATE_HEADER=1 cargo build -p srt-capi` and commit it"
+    );
+}
+
+#[test]
+fn header_compiles_as_c89_c99_c11_and_cpp_without_warnings() {
+    let dir = out_dir();
+    let src = dir.join("header.c");
+    std::fs::write(&src, "#include \"srt.h\"\nint main(void) { srtVector3 v; v.x = 1; (void)v; return srtRealSize() == (int)sizeof(srtReal) ? 0 : 1; }\n").unwrap();
+    let cpp = dir.join("header.cpp");
+    std::fs::copy(&src, &cpp).unwrap();
+    for (compiler, std, file) in [
+        (cc(), "-std=c89", &src),
+        (cc(), "-std=c99", &src),
+        (cc(), "-std=c11", &src),
+        ("c++".into(), "-std=c++11", &cpp),
+    ] {
+        let out = Command::new(&compiler)
+            .args([
+                std,
+                "-Wall",
+                "-Wextra",
+                "-pedantic",
+                "-Werror",
+                "-fsyntax-only",
+            ])
+            .args(precision_flags())
+            .arg("-I")
+            .arg(include_dir())
+            .arg(file)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{compiler} {std}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+}
+
+/// The Rust API's PNG of the same scene.
+fn rust_png(build: fn(&mut srt_api::Context) -> srt_api::ApiResult) -> Vec<u8> {
+    let mut ctx = srt_api::Context::with_size(800, 600).unwrap();
+    build(&mut ctx).unwrap();
+    ctx.render()
+        .unwrap()
+        .image
+        .encode_png(Default::default())
+        .unwrap()
+}
+
+#[test]
+fn seed_program_matches_the_rust_api_byte_for_byte() {
+    let expected = rust_png(srt_api::demo::seed);
+    for link in [Link::Static, Link::Shared] {
+        let exe = build("seed", link);
+        let png = out_dir().join(format!("seed-{link:?}.png"));
+        run(&exe, &[&png]);
+        assert!(
+            std::fs::read(&png).unwrap() == expected,
+            "{link:?}: the C seed's image differs from Rust's"
+        );
+    }
+}
+
+#[test]
+fn original_demo_matches_the_rust_api_byte_for_byte() {
+    let expected = rust_png(srt_api::demo::original_demo);
+    for link in [Link::Static, Link::Shared] {
+        let exe = build("demo", link);
+        let png = out_dir().join(format!("demo-{link:?}.png"));
+        let stdout = run(&exe, &[&png]);
+        assert!(stdout.contains("rendered"));
+        assert!(
+            std::fs::read(&png).unwrap() == expected,
+            "{link:?}: the C demo's image differs from Rust's"
+        );
+    }
+}
+
+#[test]
+fn every_error_case_sets_its_code_and_nothing_crashes() {
+    let out = run(&build("errors", Link::Static), &[]);
+    assert!(out.contains("all error checks passed"), "{out}");
+}
+
+#[test]
+fn a_thousand_scenes_do_not_grow_the_process() {
+    let out = run(&build("many_scenes", Link::Shared), &[]);
+    assert!(out.contains("after 1000"), "{out}");
+}

@@ -8,7 +8,8 @@ use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 fn on_path(program: &str) -> bool {
-    std::env::var_os("PATH").is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(program).is_file()))
+    std::env::var_os("PATH")
+        .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(program).is_file()))
 }
 
 /// Kills the child when dropped, so a failing test leaves no Xvfb behind.
@@ -22,7 +23,11 @@ impl Drop for Killed {
 }
 
 fn lib_dir() -> PathBuf {
-    std::env::current_exe().unwrap().parent().unwrap().to_path_buf()
+    std::env::current_exe()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .to_path_buf()
 }
 
 fn build_demo() -> PathBuf {
@@ -55,11 +60,16 @@ fn parse_xwd(bytes: &[u8]) -> (usize, usize, Vec<u32>) {
     let be = u32::from_be_bytes(bytes[0..4].try_into().unwrap()) < 4096;
     let field = |i: usize| {
         let b: [u8; 4] = bytes[4 * i..4 * i + 4].try_into().unwrap();
-        if be { u32::from_be_bytes(b) } else { u32::from_le_bytes(b) }
+        if be {
+            u32::from_be_bytes(b)
+        } else {
+            u32::from_le_bytes(b)
+        }
     };
     let (header_size, width, height) = (field(0) as usize, field(4) as usize, field(5) as usize);
     let (byte_order, bits_per_pixel, bytes_per_line) = (field(7), field(11), field(12) as usize);
-    let (red_mask, green_mask, blue_mask, ncolors) = (field(14), field(15), field(16), field(19) as usize);
+    let (red_mask, green_mask, blue_mask, ncolors) =
+        (field(14), field(15), field(16), field(19) as usize);
     assert_eq!(bits_per_pixel, 32, "this test reads 32-bit XWD only");
     let data = &bytes[header_size + 12 * ncolors..];
     let channel = |v: u32, mask: u32| (v & mask) >> mask.trailing_zeros();
@@ -67,8 +77,16 @@ fn parse_xwd(bytes: &[u8]) -> (usize, usize, Vec<u32>) {
     for y in 0..height {
         for x in 0..width {
             let p: [u8; 4] = data[y * bytes_per_line + 4 * x..][..4].try_into().unwrap();
-            let v = if byte_order == 0 { u32::from_le_bytes(p) } else { u32::from_be_bytes(p) };
-            pixels.push((channel(v, red_mask) << 16) | (channel(v, green_mask) << 8) | channel(v, blue_mask));
+            let v = if byte_order == 0 {
+                u32::from_le_bytes(p)
+            } else {
+                u32::from_be_bytes(p)
+            };
+            pixels.push(
+                (channel(v, red_mask) << 16)
+                    | (channel(v, green_mask) << 8)
+                    | channel(v, blue_mask),
+            );
         }
     }
     (width, height, pixels)
@@ -78,13 +96,22 @@ fn parse_xwd(bytes: &[u8]) -> (usize, usize, Vec<u32>) {
 fn demo_window_shows_the_rendered_image() {
     for tool in ["Xvfb", "xwd"] {
         if !on_path(tool) {
-            eprintln!("skipping the window test: {tool} is not installed (apt-get install xvfb x11-apps)");
+            eprintln!(
+                "skipping the window test: {tool} is not installed (apt-get install xvfb x11-apps)"
+            );
             return;
         }
     }
     let display = format!(":{}", 50 + std::process::id() % 200);
     let xvfb = Command::new("Xvfb")
-        .args([display.as_str(), "-screen", "0", "1024x768x24", "-nolisten", "tcp"])
+        .args([
+            display.as_str(),
+            "-screen",
+            "0",
+            "1024x768x24",
+            "-nolisten",
+            "tcp",
+        ])
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
@@ -93,7 +120,10 @@ fn demo_window_shows_the_rendered_image() {
     let socket = PathBuf::from(format!("/tmp/.X11-unix/X{}", &display[1..]));
     let start = Instant::now();
     while !socket.exists() {
-        assert!(start.elapsed() < Duration::from_secs(20), "Xvfb did not start");
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "Xvfb did not start"
+        );
         std::thread::sleep(Duration::from_millis(50));
     }
 
@@ -108,10 +138,27 @@ fn demo_window_shows_the_rendered_image() {
         .unwrap();
     let mut demo = Killed(demo);
     let mut lines = BufReader::new(demo.0.stdout.take().unwrap()).lines();
-    assert_eq!(lines.next().map(|l| l.unwrap()).as_deref(), Some("rendered"), "the demo did not finish rendering");
+    assert_eq!(
+        lines.next().map(|l| l.unwrap()).as_deref(),
+        Some("rendered"),
+        "the demo did not finish rendering"
+    );
     std::thread::sleep(Duration::from_millis(500));
-    let shot = Command::new("xwd").args(["-display", &display, "-name", "SRT: SDL Ray Tracer", "-silent"]).output().unwrap();
-    assert!(shot.status.success(), "xwd found no SRT window: {}", String::from_utf8_lossy(&shot.stderr));
+    let shot = Command::new("xwd")
+        .args([
+            "-display",
+            &display,
+            "-name",
+            "SRT: SDL Ray Tracer",
+            "-silent",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        shot.status.success(),
+        "xwd found no SRT window: {}",
+        String::from_utf8_lossy(&shot.stderr)
+    );
     let (w, h, screen) = parse_xwd(&shot.stdout);
     assert_eq!((w, h), (800, 600), "window size");
 
@@ -127,5 +174,8 @@ fn demo_window_shows_the_rendered_image() {
             worst = worst.max(got[c].abs_diff(rgb[c]));
         }
     }
-    assert!(worst <= 1, "the window differs from the saved image by up to {worst}/255");
+    assert!(
+        worst <= 1,
+        "the window differs from the saved image by up to {worst}/255"
+    );
 }

@@ -1,0 +1,119 @@
+use crate::{CastInput, Hit2, Inside, RayCast2, ShapeError};
+use glam::DVec2;
+
+/// A circle (a disc when solid).
+///
+/// Edge cases: a tangent ray hits at the point of tangency; an origin on the circle hits at
+/// t = 0; from inside, [`Inside`] decides (the exit has the inward normal when hollow).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Circle {
+    center: DVec2,
+    radius: f64,
+}
+
+impl Circle {
+    /// A circle; fails for a radius that is not positive and finite, or a non-finite centre.
+    pub fn new(center: DVec2, radius: f64) -> Result<Self, ShapeError> {
+        if !center.is_finite() || !radius.is_finite() {
+            return Err(ShapeError::NotFinite);
+        }
+        if !(radius > 0.0) {
+            return Err(ShapeError::ZeroArea);
+        }
+        Ok(Self { center, radius })
+    }
+
+    /// The centre.
+    pub fn center(&self) -> DVec2 {
+        self.center
+    }
+
+    /// The radius.
+    pub fn radius(&self) -> f64 {
+        self.radius
+    }
+}
+
+impl RayCast2 for Circle {
+    fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
+        let ray = input.ray;
+        if !ray.is_valid() || !(input.t_max >= 0.0) {
+            return None;
+        }
+        let f = ray.origin - self.center;
+        let a = ray.dir.length_squared();
+        let h = f.dot(ray.dir);
+        // Without cancellation: r² - |f⊥|², f⊥ the part of f across the ray.
+        let perp = (f - ray.dir * (h / a)).length();
+        let r = self.radius;
+        let disc = (r - perp) * (r + perp);
+        if disc < 0.0 {
+            return None;
+        }
+        let c = (f.length() - r) * (f.length() + r);
+        let q = -(h + h.signum() * (a * disc).sqrt());
+        let (t0, t1) = if q == 0.0 { (0.0, 0.0) } else { ((c / q).min(q / a), (c / q).max(q / a)) };
+        let inside = c < 0.0;
+        let hit = |t: f64, inward: bool| {
+            let point = ray.at(t);
+            let n = (point - self.center).normalize();
+            Hit2 { t, point, normal: if inward { -n } else { n }, edge: None }
+        };
+        let within = |t: f64| t >= 0.0 && t <= input.t_max;
+        if let Some(out) = crossings {
+            if within(t0) && !inside {
+                out.push(hit(t0, false));
+            }
+            if within(t1) && t1 > t0 {
+                out.push(hit(t1, true));
+            }
+        }
+        if inside {
+            return match input.inside {
+                Inside::Solid => Some(Hit2 { t: 0.0, point: ray.origin, normal: DVec2::ZERO, edge: None }),
+                Inside::Hollow => within(t1).then(|| hit(t1, true)),
+                Inside::Miss => None,
+            };
+        }
+        // Outside or on the circle: the nearer root, if ahead.
+        let t = if t0 >= 0.0 { t0 } else if c == 0.0 { 0.0 } else { return None };
+        within(t).then(|| hit(t, false))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Ray2;
+
+    fn v(x: f64, y: f64) -> DVec2 {
+        DVec2::new(x, y)
+    }
+
+    #[test]
+    fn hit_normal_and_tangent() {
+        let c = Circle::new(v(0.0, 0.0), 1.0).unwrap();
+        let hit = c.cast(&Ray2::new(v(-3.0, 0.0), v(2.0, 0.0))).unwrap();
+        assert_eq!((hit.t, hit.point, hit.normal), (1.0, v(-1.0, 0.0), v(-1.0, 0.0)));
+        let tangent = c.cast(&Ray2::new(v(-3.0, 1.0), v(1.0, 0.0))).unwrap();
+        assert_eq!(tangent.point, v(0.0, 1.0));
+        assert!(c.cast(&Ray2::new(v(-3.0, 1.0 + 1e-9), v(1.0, 0.0))).is_none());
+        assert!(c.cast(&Ray2::new(v(3.0, 0.0), v(1.0, 0.0))).is_none(), "behind");
+    }
+
+    #[test]
+    fn inside_modes() {
+        let c = Circle::new(v(0.0, 0.0), 2.0).unwrap();
+        let ray = Ray2::new(v(0.0, 0.0), v(1.0, 0.0));
+        assert_eq!(c.cast(&ray).unwrap().t, 0.0);
+        let hollow = c.cast_input(&CastInput::new(ray).with_inside(Inside::Hollow), None).unwrap();
+        assert_eq!((hollow.t, hollow.normal), (2.0, v(-1.0, 0.0)));
+        assert!(c.cast_input(&CastInput::new(ray).with_inside(Inside::Miss), None).is_none());
+    }
+
+    #[test]
+    fn degenerate_circles_are_errors() {
+        assert_eq!(Circle::new(v(0.0, 0.0), 0.0), Err(ShapeError::ZeroArea));
+        assert_eq!(Circle::new(v(0.0, 0.0), f64::NAN), Err(ShapeError::NotFinite));
+    }
+}

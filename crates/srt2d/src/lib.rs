@@ -1,0 +1,204 @@
+//! `srt2d`: casting 2D rays against segments, polygons (convex or concave, either winding),
+//! circles and boxes, with the distance, the contact point and the edge normal of the closest
+//! hit, and a defined answer in every case the classic method leaves open.
+//!
+//! ```
+//! use glam::DVec2;
+//! use srt2d::{Polygon, Ray2, RayCast2};
+//! let square = Polygon::new(&[DVec2::new(-1.0, -1.0), DVec2::new(1.0, -1.0), DVec2::new(1.0, 1.0), DVec2::new(-1.0, 1.0)]).unwrap();
+//! let hit = square.cast(&Ray2::new(DVec2::new(-2.0, 0.0), DVec2::new(4.0, 0.0))).unwrap();
+//! assert_eq!(hit.t, 0.25); // Box2D's fraction: the direction need not be unit length
+//! assert_eq!(hit.normal, DVec2::new(-1.0, 0.0));
+//! assert_eq!(hit.point, DVec2::new(-1.0, 0.0));
+//! ```
+//!
+//! The rules, which every shape follows and the tests check by name:
+//! - `t` is in units of `dir` and bounded by [`CastInput::t_max`] (infinite by default).
+//! - Touching counts: a ray that grazes a vertex or runs along an edge hits.
+//! - A ray collinear with an edge hits where it first reaches the edge (t = 0 if the origin lies
+//!   on it) with the normal of the edge it enters through; see [`Polygon`] for vertex rules.
+//! - An origin inside a shape: [`Inside`] chooses between a hit at t = 0 (solid), the exit point
+//!   with the normal facing inward (hollow), or no hit (the classic method's answer).
+//! - For every hit from outside, the normal faces the ray (`normal · dir ≤ 0`).
+//! - Orientation decisions (which side of the ray a vertex is, inside or outside) use exact
+//!   predicates (`robust`), so answers do not change when the scene is scaled or moved.
+//! - Degenerate shapes (zero length, zero area, fewer than 3 vertices, NaN) are errors at
+//!   construction; a ray with a zero or non-finite direction hits nothing.
+#![forbid(unsafe_code)]
+#![warn(missing_docs)]
+
+mod aabb;
+mod circle;
+mod polygon;
+mod predicates;
+mod segment;
+mod world;
+
+pub use aabb::Aabb;
+pub use circle::Circle;
+pub use polygon::Polygon;
+pub use segment::Segment;
+pub use world::{Control, Shape2, World};
+
+use glam::{DAffine2, DVec2};
+
+/// A ray `origin + t * dir`, `t >= 0`. `dir` need not be unit length.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ray2 {
+    /// Where it starts.
+    pub origin: DVec2,
+    /// Which way it goes, and the unit of `t`.
+    pub dir: DVec2,
+}
+
+impl Ray2 {
+    /// A ray from `origin` along `dir`.
+    pub fn new(origin: DVec2, dir: DVec2) -> Self {
+        Self { origin, dir }
+    }
+
+    /// The point at `t`.
+    pub fn at(&self, t: f64) -> DVec2 {
+        self.origin + self.dir * t
+    }
+
+    /// A ray can hit something: finite origin and direction, direction not zero.
+    pub fn is_valid(&self) -> bool {
+        self.origin.is_finite() && self.dir.is_finite() && self.dir != DVec2::ZERO
+    }
+}
+
+/// What a cast reports: the first contact.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Hit2 {
+    /// The ray parameter of the contact, in units of `dir`.
+    pub t: f64,
+    /// The contact point, `origin + t * dir`.
+    pub point: DVec2,
+    /// The unit normal of the surface at the contact, facing the ray (outward for hits from
+    /// outside, inward for hollow exits); zero for a solid hit from inside.
+    pub normal: DVec2,
+    /// The edge hit (edge `i` runs from vertex `i` to vertex `i + 1`; a box's edges are bottom,
+    /// right, top, left; a segment is edge 0), or `None` for circles and solid inside hits.
+    pub edge: Option<usize>,
+}
+
+/// What a cast answers when the ray starts inside a shape (segments have no inside).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Inside {
+    /// The shape is solid: a hit at t = 0 with a zero normal and no edge (parry's `solid =
+    /// true`, Box2D v3.1's initial overlap).
+    #[default]
+    Solid,
+    /// The shape is a hollow outline: the exit point, with the normal facing inward (toward the
+    /// ray), as parry's `solid = false`.
+    Hollow,
+    /// No hit: the classic crossing-count method's answer, and Box2D v2.4's.
+    Miss,
+}
+
+/// The input of a cast, as a value (Box2D's `b2RayCastInput`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CastInput {
+    /// The ray.
+    pub ray: Ray2,
+    /// Hits beyond this `t` are ignored.
+    pub t_max: f64,
+    /// What an origin inside the shape gives.
+    pub inside: Inside,
+}
+
+impl CastInput {
+    /// An infinite cast of `ray`, solid shapes.
+    pub fn new(ray: Ray2) -> Self {
+        Self { ray, t_max: f64::INFINITY, inside: Inside::Solid }
+    }
+
+    /// The same cast bounded by `t_max`.
+    pub fn with_t_max(self, t_max: f64) -> Self {
+        Self { t_max, ..self }
+    }
+
+    /// The same cast with another inside rule.
+    pub fn with_inside(self, inside: Inside) -> Self {
+        Self { inside, ..self }
+    }
+}
+
+/// Why a shape could not be made.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ShapeError {
+    /// A coordinate or radius is NaN or infinite.
+    NotFinite,
+    /// A polygon needs at least 3 vertices.
+    TooFewVertices,
+    /// A segment or a polygon edge has zero length (relative to the shape's size).
+    ZeroLength,
+    /// A polygon, box or circle has zero area (relative to its size).
+    ZeroArea,
+    /// Two edges of a polygon cross or touch (it is not simple).
+    SelfIntersecting,
+}
+
+impl std::fmt::Display for ShapeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            ShapeError::NotFinite => "a coordinate or radius is not finite",
+            ShapeError::TooFewVertices => "a polygon needs at least 3 vertices",
+            ShapeError::ZeroLength => "a segment or edge has zero length",
+            ShapeError::ZeroArea => "the shape has zero area",
+            ShapeError::SelfIntersecting => "the polygon's edges cross (it is not simple)",
+        })
+    }
+}
+
+impl std::error::Error for ShapeError {}
+
+/// Ray casting, with one required method and the rest provided (parry's `RayCast`).
+pub trait RayCast2 {
+    /// The first contact for `input`. When `crossings` is given, every contact of the ray with
+    /// the boundary within `[0, t_max]` is appended to it in order of `t`: each edge crossing
+    /// once, each vertex on the ray once (a vertex the ray passes through is one crossing, not
+    /// two or none).
+    fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2>;
+
+    /// The first contact of an infinite ray (solid shapes).
+    fn cast(&self, ray: &Ray2) -> Option<Hit2> {
+        self.cast_input(&CastInput::new(*ray), None)
+    }
+
+    /// The first contact with `t <= t_max`.
+    fn cast_max(&self, ray: &Ray2, t_max: f64) -> Option<Hit2> {
+        self.cast_input(&CastInput::new(*ray).with_t_max(t_max), None)
+    }
+
+    /// Whether the ray meets the shape within `t_max` (solid).
+    fn intersects(&self, ray: &Ray2, t_max: f64) -> bool {
+        self.cast_max(ray, t_max).is_some()
+    }
+
+    /// Every boundary contact in order of `t` (see [`RayCast2::cast_input`]).
+    fn cast_all(&self, ray: &Ray2, t_max: f64) -> Vec<Hit2> {
+        let mut out = Vec::new();
+        self.cast_input(&CastInput::new(*ray).with_t_max(t_max).with_inside(Inside::Hollow), Some(&mut out));
+        out
+    }
+
+    /// The first contact with the shape placed by `transform` (any invertible affine map):
+    /// the ray is taken into the shape's space, so `t` is unchanged; point and normal come
+    /// back to world space (the normal by the inverse transpose). `None` for a singular map.
+    fn cast_transformed(&self, transform: &DAffine2, input: &CastInput) -> Option<Hit2> {
+        if transform.matrix2.determinant() == 0.0 || !transform.is_finite() {
+            return None;
+        }
+        let inv = transform.inverse();
+        let local = CastInput {
+            ray: Ray2::new(inv.transform_point2(input.ray.origin), inv.transform_vector2(input.ray.dir)),
+            ..*input
+        };
+        let hit = self.cast_input(&local, None)?;
+        let normal = inv.matrix2.transpose() * hit.normal;
+        let normal = if normal == DVec2::ZERO { normal } else { normal.normalize() };
+        Some(Hit2 { point: input.ray.at(hit.t), normal, ..hit })
+    }
+}

@@ -11,7 +11,12 @@ pub struct Aabb {
     max: DVec2,
 }
 
-const NORMALS: [DVec2; 4] = [DVec2::new(0.0, -1.0), DVec2::new(1.0, 0.0), DVec2::new(0.0, 1.0), DVec2::new(-1.0, 0.0)];
+const NORMALS: [DVec2; 4] = [
+    DVec2::new(0.0, -1.0),
+    DVec2::new(1.0, 0.0),
+    DVec2::new(0.0, 1.0),
+    DVec2::new(-1.0, 0.0),
+];
 
 impl Aabb {
     /// The box between two corners; fails when it is empty in either axis or not finite.
@@ -36,7 +41,12 @@ impl Aabb {
     }
 
     fn corners(&self) -> [DVec2; 4] {
-        [self.min, DVec2::new(self.max.x, self.min.y), self.max, DVec2::new(self.min.x, self.max.y)]
+        [
+            self.min,
+            DVec2::new(self.max.x, self.min.y),
+            self.max,
+            DVec2::new(self.min.x, self.max.y),
+        ]
     }
 }
 
@@ -60,11 +70,22 @@ mod tests {
         let b = Aabb::new(v(0.0, 0.0), v(2.0, 1.0)).unwrap();
         let hit = b.cast(&Ray2::new(v(1.0, 3.0), v(0.0, -1.0))).unwrap();
         assert_eq!((hit.t, hit.normal, hit.edge), (2.0, v(0.0, 1.0), Some(2)));
-        let out = b.cast_input(&CastInput::new(Ray2::new(v(1.0, 0.5), v(1.0, 0.0))).with_inside(Inside::Hollow), None).unwrap();
+        let out = b
+            .cast_input(
+                &CastInput::new(Ray2::new(v(1.0, 0.5), v(1.0, 0.0))).with_inside(Inside::Hollow),
+                None,
+            )
+            .unwrap();
         assert_eq!((out.t, out.normal, out.edge), (1.0, v(-1.0, 0.0), Some(1)));
         // Along the top face from the left: enters through the left face.
         let along = b.cast(&Ray2::new(v(-1.0, 1.0), v(1.0, 0.0))).unwrap();
-        assert_eq!((along.t, along.normal, along.edge), (1.0, v(-1.0, 0.0), Some(3)));
-        assert_eq!(Aabb::new(v(0.0, 0.0), v(0.0, 1.0)), Err(ShapeError::ZeroArea));
+        assert_eq!(
+            (along.t, along.normal, along.edge),
+            (1.0, v(-1.0, 0.0), Some(3))
+        );
+        assert_eq!(
+            Aabb::new(v(0.0, 0.0), v(0.0, 1.0)),
+            Err(ShapeError::ZeroArea)
+        );
     }
 }

@@ -52,12 +52,21 @@ impl RayCast2 for Circle {
         }
         let c = (f.length() - r) * (f.length() + r);
         let q = -(h + h.signum() * (a * disc).sqrt());
-        let (t0, t1) = if q == 0.0 { (0.0, 0.0) } else { ((c / q).min(q / a), (c / q).max(q / a)) };
+        let (t0, t1) = if q == 0.0 {
+            (0.0, 0.0)
+        } else {
+            ((c / q).min(q / a), (c / q).max(q / a))
+        };
         let inside = c < 0.0;
         let hit = |t: f64, inward: bool| {
             let point = ray.at(t);
             let n = (point - self.center).normalize();
-            Hit2 { t, point, normal: if inward { -n } else { n }, edge: None }
+            Hit2 {
+                t,
+                point,
+                normal: if inward { -n } else { n },
+                edge: None,
+            }
         };
         let within = |t: f64| t >= 0.0 && t <= input.t_max;
         if let Some(out) = crossings {
@@ -70,13 +79,24 @@ impl RayCast2 for Circle {
         }
         if inside {
             return match input.inside {
-                Inside::Solid => Some(Hit2 { t: 0.0, point: ray.origin, normal: DVec2::ZERO, edge: None }),
+                Inside::Solid => Some(Hit2 {
+                    t: 0.0,
+                    point: ray.origin,
+                    normal: DVec2::ZERO,
+                    edge: None,
+                }),
                 Inside::Hollow => within(t1).then(|| hit(t1, true)),
                 Inside::Miss => None,
             };
         }
         // Outside or on the circle: the nearer root, if ahead.
-        let t = if t0 >= 0.0 { t0 } else if c == 0.0 { 0.0 } else { return None };
+        let t = if t0 >= 0.0 {
+            t0
+        } else if c == 0.0 {
+            0.0
+        } else {
+            return None;
+        };
         within(t).then(|| hit(t, false))
     }
 }
@@ -94,11 +114,19 @@ mod tests {
     fn hit_normal_and_tangent() {
         let c = Circle::new(v(0.0, 0.0), 1.0).unwrap();
         let hit = c.cast(&Ray2::new(v(-3.0, 0.0), v(2.0, 0.0))).unwrap();
-        assert_eq!((hit.t, hit.point, hit.normal), (1.0, v(-1.0, 0.0), v(-1.0, 0.0)));
+        assert_eq!(
+            (hit.t, hit.point, hit.normal),
+            (1.0, v(-1.0, 0.0), v(-1.0, 0.0))
+        );
         let tangent = c.cast(&Ray2::new(v(-3.0, 1.0), v(1.0, 0.0))).unwrap();
         assert_eq!(tangent.point, v(0.0, 1.0));
-        assert!(c.cast(&Ray2::new(v(-3.0, 1.0 + 1e-9), v(1.0, 0.0))).is_none());
-        assert!(c.cast(&Ray2::new(v(3.0, 0.0), v(1.0, 0.0))).is_none(), "behind");
+        assert!(c
+            .cast(&Ray2::new(v(-3.0, 1.0 + 1e-9), v(1.0, 0.0)))
+            .is_none());
+        assert!(
+            c.cast(&Ray2::new(v(3.0, 0.0), v(1.0, 0.0))).is_none(),
+            "behind"
+        );
     }
 
     #[test]
@@ -106,14 +134,21 @@ mod tests {
         let c = Circle::new(v(0.0, 0.0), 2.0).unwrap();
         let ray = Ray2::new(v(0.0, 0.0), v(1.0, 0.0));
         assert_eq!(c.cast(&ray).unwrap().t, 0.0);
-        let hollow = c.cast_input(&CastInput::new(ray).with_inside(Inside::Hollow), None).unwrap();
+        let hollow = c
+            .cast_input(&CastInput::new(ray).with_inside(Inside::Hollow), None)
+            .unwrap();
         assert_eq!((hollow.t, hollow.normal), (2.0, v(-1.0, 0.0)));
-        assert!(c.cast_input(&CastInput::new(ray).with_inside(Inside::Miss), None).is_none());
+        assert!(c
+            .cast_input(&CastInput::new(ray).with_inside(Inside::Miss), None)
+            .is_none());
     }
 
     #[test]
     fn degenerate_circles_are_errors() {
         assert_eq!(Circle::new(v(0.0, 0.0), 0.0), Err(ShapeError::ZeroArea));
-        assert_eq!(Circle::new(v(0.0, 0.0), f64::NAN), Err(ShapeError::NotFinite));
+        assert_eq!(
+            Circle::new(v(0.0, 0.0), f64::NAN),
+            Err(ShapeError::NotFinite)
+        );
     }
 }

@@ -26,6 +26,8 @@
 //!   construction; a ray with a zero or non-finite direction hits nothing.
 #![forbid(unsafe_code)]
 #![warn(missing_docs)]
+// `!(x > 0.0)` is meant: it rejects NaN, which `x <= 0.0` would let through.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod aabb;
 mod circle;
@@ -111,7 +113,11 @@ pub struct CastInput {
 impl CastInput {
     /// An infinite cast of `ray`, solid shapes.
     pub fn new(ray: Ray2) -> Self {
-        Self { ray, t_max: f64::INFINITY, inside: Inside::Solid }
+        Self {
+            ray,
+            t_max: f64::INFINITY,
+            inside: Inside::Solid,
+        }
     }
 
     /// The same cast bounded by `t_max`.
@@ -180,7 +186,12 @@ pub trait RayCast2 {
     /// Every boundary contact in order of `t` (see [`RayCast2::cast_input`]).
     fn cast_all(&self, ray: &Ray2, t_max: f64) -> Vec<Hit2> {
         let mut out = Vec::new();
-        self.cast_input(&CastInput::new(*ray).with_t_max(t_max).with_inside(Inside::Hollow), Some(&mut out));
+        self.cast_input(
+            &CastInput::new(*ray)
+                .with_t_max(t_max)
+                .with_inside(Inside::Hollow),
+            Some(&mut out),
+        );
         out
     }
 
@@ -193,12 +204,23 @@ pub trait RayCast2 {
         }
         let inv = transform.inverse();
         let local = CastInput {
-            ray: Ray2::new(inv.transform_point2(input.ray.origin), inv.transform_vector2(input.ray.dir)),
+            ray: Ray2::new(
+                inv.transform_point2(input.ray.origin),
+                inv.transform_vector2(input.ray.dir),
+            ),
             ..*input
         };
         let hit = self.cast_input(&local, None)?;
         let normal = inv.matrix2.transpose() * hit.normal;
-        let normal = if normal == DVec2::ZERO { normal } else { normal.normalize() };
-        Some(Hit2 { point: input.ray.at(hit.t), normal, ..hit })
+        let normal = if normal == DVec2::ZERO {
+            normal
+        } else {
+            normal.normalize()
+        };
+        Some(Hit2 {
+            point: input.ray.at(hit.t),
+            normal,
+            ..hit
+        })
     }
 }

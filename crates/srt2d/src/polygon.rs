@@ -39,15 +39,21 @@ impl Polygon {
         if !vertices.iter().all(|v| v.is_finite()) {
             return Err(ShapeError::NotFinite);
         }
-        let min = vertices.iter().fold(DVec2::splat(f64::INFINITY), |m, &v| m.min(v));
-        let max = vertices.iter().fold(DVec2::splat(f64::NEG_INFINITY), |m, &v| m.max(v));
+        let min = vertices
+            .iter()
+            .fold(DVec2::splat(f64::INFINITY), |m, &v| m.min(v));
+        let max = vertices
+            .iter()
+            .fold(DVec2::splat(f64::NEG_INFINITY), |m, &v| m.max(v));
         let size = (max - min).max_element();
         let edge = |i: usize| vertices[(i + 1) % n] - vertices[i];
         if (0..n).any(|i| !(edge(i).length() > 1e-12 * size)) {
             return Err(ShapeError::ZeroLength);
         }
         let origin = vertices[0];
-        let twice_area: f64 = (1..n - 1).map(|i| (vertices[i] - origin).perp_dot(vertices[i + 1] - origin)).sum();
+        let twice_area: f64 = (1..n - 1)
+            .map(|i| (vertices[i] - origin).perp_dot(vertices[i + 1] - origin))
+            .sum();
         if !(twice_area.abs() > 1e-12 * size * size) {
             return Err(ShapeError::ZeroArea);
         }
@@ -59,10 +65,20 @@ impl Polygon {
             .map(|i| {
                 let e = edge(i).normalize();
                 // Outward: right of a counter-clockwise edge, left of a clockwise one.
-                if counter_clockwise { DVec2::new(e.y, -e.x) } else { DVec2::new(-e.y, e.x) }
+                if counter_clockwise {
+                    DVec2::new(e.y, -e.x)
+                } else {
+                    DVec2::new(-e.y, e.x)
+                }
             })
             .collect();
-        Ok(Self { vertices: vertices.to_vec(), normals, counter_clockwise, min, max })
+        Ok(Self {
+            vertices: vertices.to_vec(),
+            normals,
+            counter_clockwise,
+            min,
+            max,
+        })
     }
 
     /// The vertices, in the caller's order.
@@ -89,11 +105,15 @@ impl Polygon {
 /// True when no two edges meet except neighbours at their shared vertex (exact tests).
 fn is_simple(v: &[DVec2]) -> bool {
     let n = v.len();
-    let on_segment = |a: DVec2, b: DVec2, p: DVec2| p.x >= a.x.min(b.x) && p.x <= a.x.max(b.x) && p.y >= a.y.min(b.y) && p.y <= a.y.max(b.y);
+    let on_segment = |a: DVec2, b: DVec2, p: DVec2| {
+        p.x >= a.x.min(b.x) && p.x <= a.x.max(b.x) && p.y >= a.y.min(b.y) && p.y <= a.y.max(b.y)
+    };
     let meet = |a: DVec2, b: DVec2, c: DVec2, d: DVec2| {
         let (d1, d2) = (orient(a, b, c), orient(a, b, d));
         let (d3, d4) = (orient(c, d, a), orient(c, d, b));
-        if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0)) && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0)) {
+        if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+            && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+        {
             return true;
         }
         (d1 == 0.0 && on_segment(a, b, c))
@@ -143,13 +163,25 @@ mod tests {
 
     /// A "U": the notch x in (-1, 1), y in (0, 2) is outside.
     fn u_shape() -> Polygon {
-        Polygon::new(&[v(-2.0, -1.0), v(2.0, -1.0), v(2.0, 2.0), v(1.0, 2.0), v(1.0, 0.0), v(-1.0, 0.0), v(-1.0, 2.0), v(-2.0, 2.0)]).unwrap()
+        Polygon::new(&[
+            v(-2.0, -1.0),
+            v(2.0, -1.0),
+            v(2.0, 2.0),
+            v(1.0, 2.0),
+            v(1.0, 0.0),
+            v(-1.0, 0.0),
+            v(-1.0, 2.0),
+            v(-2.0, 2.0),
+        ])
+        .unwrap()
     }
 
     #[test]
     fn box2d_vector_square_entry() {
         // SPEC.md §8.6: p1 = (-2, 0), p2 = (2, 0): fraction 0.25, normal (-1, 0).
-        let hit = square().cast(&Ray2::new(v(-2.0, 0.0), v(4.0, 0.0))).unwrap();
+        let hit = square()
+            .cast(&Ray2::new(v(-2.0, 0.0), v(4.0, 0.0)))
+            .unwrap();
         assert_eq!((hit.t, hit.normal, hit.edge), (0.25, v(-1.0, 0.0), Some(3)));
     }
 
@@ -166,10 +198,20 @@ mod tests {
     fn origin_inside_solid_hollow_and_miss() {
         let ray = Ray2::new(v(0.0, 0.0), v(1.0, 0.0));
         let solid = square().cast_input(&CastInput::new(ray), None).unwrap();
-        assert_eq!((solid.t, solid.normal, solid.edge), (0.0, DVec2::ZERO, None));
-        let hollow = square().cast_input(&CastInput::new(ray).with_inside(Inside::Hollow), None).unwrap();
-        assert_eq!((hollow.t, hollow.normal, hollow.edge), (1.0, v(-1.0, 0.0), Some(1)));
-        assert!(square().cast_input(&CastInput::new(ray).with_inside(Inside::Miss), None).is_none());
+        assert_eq!(
+            (solid.t, solid.normal, solid.edge),
+            (0.0, DVec2::ZERO, None)
+        );
+        let hollow = square()
+            .cast_input(&CastInput::new(ray).with_inside(Inside::Hollow), None)
+            .unwrap();
+        assert_eq!(
+            (hollow.t, hollow.normal, hollow.edge),
+            (1.0, v(-1.0, 0.0), Some(1))
+        );
+        assert!(square()
+            .cast_input(&CastInput::new(ray).with_inside(Inside::Miss), None)
+            .is_none());
     }
 
     #[test]
@@ -182,29 +224,46 @@ mod tests {
         let arrow = Polygon::new(&[v(0.0, 0.0), v(2.0, -1.0), v(1.0, 0.0), v(2.0, 1.0)]).unwrap();
         let all = arrow.cast_all(&Ray2::new(v(-1.0, 0.0), v(1.0, 0.0)), f64::INFINITY);
         let ts: Vec<f64> = all.iter().map(|h| h.t).collect();
-        assert_eq!(ts, vec![1.0, 2.0], "the tip, then the reflex vertex (one contact each)");
+        assert_eq!(
+            ts,
+            vec![1.0, 2.0],
+            "the tip, then the reflex vertex (one contact each)"
+        );
     }
 
     #[test]
     fn grazing_a_vertex_from_outside_hits_with_the_facing_edge() {
         // Touch the corner (-1, 1) along y = x + 2 going up-right.
-        let hit = square().cast(&Ray2::new(v(-3.0, -1.0), v(1.0, 1.0))).unwrap();
+        let hit = square()
+            .cast(&Ray2::new(v(-3.0, -1.0), v(1.0, 1.0)))
+            .unwrap();
         assert_eq!(hit.t, 2.0);
         assert_eq!(hit.point, v(-1.0, 1.0));
-        assert_eq!((hit.normal, hit.edge), (v(-1.0, 0.0), Some(3)), "the left edge faces the ray, the top one does not");
+        assert_eq!(
+            (hit.normal, hit.edge),
+            (v(-1.0, 0.0), Some(3)),
+            "the left edge faces the ray, the top one does not"
+        );
         assert!(hit.normal.dot(v(1.0, 1.0)) <= 0.0);
     }
 
     #[test]
     fn ray_along_an_edge_enters_through_the_adjacent_edge() {
         // Along the top edge's line y = 1 from the left: the corner (-1, 1), the left edge's normal.
-        let hit = square().cast(&Ray2::new(v(-3.0, 1.0), v(1.0, 0.0))).unwrap();
-        assert_eq!((hit.t, hit.point, hit.normal, hit.edge), (2.0, v(-1.0, 1.0), v(-1.0, 0.0), Some(3)));
+        let hit = square()
+            .cast(&Ray2::new(v(-3.0, 1.0), v(1.0, 0.0)))
+            .unwrap();
+        assert_eq!(
+            (hit.t, hit.point, hit.normal, hit.edge),
+            (2.0, v(-1.0, 1.0), v(-1.0, 0.0), Some(3))
+        );
         // From a point on that edge: t = 0.
         let on = square().cast(&Ray2::new(v(0.0, 1.0), v(1.0, 0.0))).unwrap();
         assert_eq!(on.t, 0.0);
         // Parallel to the edge, just outside: no hit at all.
-        assert!(square().cast(&Ray2::new(v(-3.0, 1.0 + 1e-12), v(1.0, 0.0))).is_none());
+        assert!(square()
+            .cast(&Ray2::new(v(-3.0, 1.0 + 1e-12), v(1.0, 0.0)))
+            .is_none());
     }
 
     #[test]
@@ -213,7 +272,9 @@ mod tests {
         // Down the notch's middle from above: the notch floor at y = 0.
         let hit = u.cast(&Ray2::new(v(0.0, 5.0), v(0.0, -1.0))).unwrap();
         assert_eq!((hit.t, hit.normal, hit.edge), (5.0, v(0.0, 1.0), Some(4)));
-        assert!(u.cast_max(&Ray2::new(v(0.0, 5.0), v(0.0, -1.0)), 4.9).is_none());
+        assert!(u
+            .cast_max(&Ray2::new(v(0.0, 5.0), v(0.0, -1.0)), 4.9)
+            .is_none());
         // Across the arms at y = 1: enters the left arm, leaves, enters the right arm.
         let all = u.cast_all(&Ray2::new(v(-3.0, 1.0), v(1.0, 0.0)), f64::INFINITY);
         let ts: Vec<f64> = all.iter().map(|h| h.t).collect();
@@ -222,37 +283,82 @@ mod tests {
 
     #[test]
     fn degenerate_polygons_are_errors() {
-        assert_eq!(Polygon::new(&[v(0.0, 0.0), v(1.0, 0.0)]), Err(ShapeError::TooFewVertices));
-        assert_eq!(Polygon::new(&[v(0.0, 0.0), v(1.0, 0.0), v(2.0, 0.0)]), Err(ShapeError::ZeroArea));
-        assert_eq!(Polygon::new(&[v(0.0, 0.0), v(0.0, 0.0), v(1.0, 1.0)]), Err(ShapeError::ZeroLength));
-        assert_eq!(Polygon::new(&[v(0.0, f64::NAN), v(1.0, 0.0), v(1.0, 1.0)]), Err(ShapeError::NotFinite));
+        assert_eq!(
+            Polygon::new(&[v(0.0, 0.0), v(1.0, 0.0)]),
+            Err(ShapeError::TooFewVertices)
+        );
+        assert_eq!(
+            Polygon::new(&[v(0.0, 0.0), v(1.0, 0.0), v(2.0, 0.0)]),
+            Err(ShapeError::ZeroArea)
+        );
+        assert_eq!(
+            Polygon::new(&[v(0.0, 0.0), v(0.0, 0.0), v(1.0, 1.0)]),
+            Err(ShapeError::ZeroLength)
+        );
+        assert_eq!(
+            Polygon::new(&[v(0.0, f64::NAN), v(1.0, 0.0), v(1.0, 1.0)]),
+            Err(ShapeError::NotFinite)
+        );
         // A lopsided bow tie (non-zero area) crosses itself.
-        assert_eq!(Polygon::new(&[v(0.0, 0.0), v(2.0, 2.0), v(2.0, 0.0), v(0.0, 1.0)]), Err(ShapeError::SelfIntersecting));
+        assert_eq!(
+            Polygon::new(&[v(0.0, 0.0), v(2.0, 2.0), v(2.0, 0.0), v(0.0, 1.0)]),
+            Err(ShapeError::SelfIntersecting)
+        );
     }
 
     #[test]
     fn answers_do_not_change_with_scale_or_offset() {
-        let base = [v(-1.0, -1.0), v(1.0, -1.0), v(1.0, 1.0), v(0.0, 0.25), v(-1.0, 1.0)];
+        let base = [
+            v(-1.0, -1.0),
+            v(1.0, -1.0),
+            v(1.0, 1.0),
+            v(0.0, 0.25),
+            v(-1.0, 1.0),
+        ];
         let rays = [
-            (v(-3.0, 1.0), v(1.0, 0.0)),   // along the top edges' line: touches (-1,1) and (1,1)
-            (v(0.0, 3.0), v(0.0, -1.0)),   // down onto the reflex vertex (0, 0.25)
-            (v(-3.0, -3.0), v(1.0, 1.0)),  // through two vertices
-            (v(-2.0, -1.0), v(1.0, 0.0)),  // along the bottom edge
+            (v(-3.0, 1.0), v(1.0, 0.0)), // along the top edges' line: touches (-1,1) and (1,1)
+            (v(0.0, 3.0), v(0.0, -1.0)), // down onto the reflex vertex (0, 0.25)
+            (v(-3.0, -3.0), v(1.0, 1.0)), // through two vertices
+            (v(-2.0, -1.0), v(1.0, 0.0)), // along the bottom edge
         ];
         let reference: Vec<Vec<(f64, Option<usize>)>> = rays
             .iter()
-            .map(|&(o, d)| Polygon::new(&base).unwrap().cast_all(&Ray2::new(o, d), f64::INFINITY).iter().map(|h| (h.t, h.edge)).collect())
+            .map(|&(o, d)| {
+                Polygon::new(&base)
+                    .unwrap()
+                    .cast_all(&Ray2::new(o, d), f64::INFINITY)
+                    .iter()
+                    .map(|h| (h.t, h.edge))
+                    .collect()
+            })
             .collect();
-        for (scale, offset) in [(1e-6, v(0.0, 0.0)), (1e6, v(0.0, 0.0)), (1.0, v(1e6, -3e6)), (1e-3, v(12345.0, 0.5))] {
+        for (scale, offset) in [
+            (1e-6, v(0.0, 0.0)),
+            (1e6, v(0.0, 0.0)),
+            (1.0, v(1e6, -3e6)),
+            (1e-3, v(12345.0, 0.5)),
+        ] {
             let p: Vec<DVec2> = base.iter().map(|&q| q * scale + offset).collect();
             let poly = Polygon::new(&p).unwrap();
             for (k, &(o, d)) in rays.iter().enumerate() {
-                let got: Vec<(f64, Option<usize>)> =
-                    poly.cast_all(&Ray2::new(o * scale + offset, d * scale), f64::INFINITY).iter().map(|h| (h.t, h.edge)).collect();
-                assert_eq!(got.len(), reference[k].len(), "scale {scale} offset {offset}: ray {k}");
+                let got: Vec<(f64, Option<usize>)> = poly
+                    .cast_all(&Ray2::new(o * scale + offset, d * scale), f64::INFINITY)
+                    .iter()
+                    .map(|h| (h.t, h.edge))
+                    .collect();
+                assert_eq!(
+                    got.len(),
+                    reference[k].len(),
+                    "scale {scale} offset {offset}: ray {k}"
+                );
                 for (g, r) in got.iter().zip(&reference[k]) {
                     assert_eq!(g.1, r.1, "edge, scale {scale}, ray {k}");
-                    assert!((g.0 - r.0).abs() <= 1e-9 * r.0.max(1.0), "t {} vs {}, scale {scale}, ray {k}", g.0, r.0);
+                    assert!(
+                        (g.0 - r.0).abs() <= 1e-9 * r.0.max(1.0),
+                        "t {} vs {}, scale {scale}, ray {k}",
+                        g.0,
+                        r.0
+                    );
                 }
             }
         }

@@ -31,7 +31,12 @@ pub(crate) struct Line {
 
 impl Line {
     pub fn new(origin: DVec2, dir: DVec2) -> Self {
-        Self { origin, through: origin + dir, dir, dir_len2: dir.length_squared() }
+        Self {
+            origin,
+            through: origin + dir,
+            dir,
+            dir_len2: dir.length_squared(),
+        }
     }
 
     /// Exact side of `p`: > 0 left of the ray, < 0 right, 0 on its line.
@@ -46,17 +51,33 @@ impl Line {
         (p - self.origin).dot(self.dir) / self.dir_len2
     }
 
-    /// Where the line crosses edge a→b whose ends are on strictly opposite sides `sa`, `sb`:
-    /// t = orient(o, a, b) / (sb - sa). Both factors have exact signs and the denominator has no
-    /// cancellation, so t has the right sign and a small relative error.
+    /// Where the line crosses edge a→b whose ends are on strictly opposite sides `sa`, `sb`
+    /// (exact signs from [`Line::side`]). t = cross(a - o, b - a) / cross(d, b - a), with the
+    /// numerator's sign exact and the denominator written as the sum of the two ends' distances
+    /// (opposite signs, so no cancellation). The magnitudes come from the direct products, not
+    /// from the predicate, whose value is only sign-accurate.
     #[inline]
     pub fn crossing(&self, a: DVec2, b: DVec2, sa: f64, sb: f64) -> f64 {
-        let num = orient(self.origin, a, b);
-        if num == 0.0 {
-            0.0
-        } else {
-            num / (sb - sa)
+        let num_sign = orient(self.origin, a, b);
+        if num_sign == 0.0 {
+            return 0.0;
         }
+        let num = with_sign((a - self.origin).perp_dot(b - a), num_sign);
+        let da = with_sign(self.dir.perp_dot(a - self.origin), sa);
+        let db = with_sign(self.dir.perp_dot(b - self.origin), sb);
+        num / (db - da)
+    }
+}
+
+/// `value` with the sign of `sign` (which is exact); a value that rounded to zero or to the
+/// wrong sign becomes the smallest number of the right sign.
+#[inline]
+fn with_sign(value: f64, sign: f64) -> f64 {
+    let m = value.abs().max(f64::MIN_POSITIVE);
+    if sign > 0.0 {
+        m
+    } else {
+        -m
     }
 }
 
@@ -75,7 +96,12 @@ pub(crate) fn locate(vertices: &[DVec2], p: DVec2) -> Location {
     for i in 0..n {
         let (a, b) = (vertices[i], vertices[(i + 1) % n]);
         let o = orient(a, b, p);
-        if o == 0.0 && p.x >= a.x.min(b.x) && p.x <= a.x.max(b.x) && p.y >= a.y.min(b.y) && p.y <= a.y.max(b.y) {
+        if o == 0.0
+            && p.x >= a.x.min(b.x)
+            && p.x <= a.x.max(b.x)
+            && p.y >= a.y.min(b.y)
+            && p.y <= a.y.max(b.y)
+        {
             return Location::Boundary;
         }
         if a.y <= p.y {
@@ -110,7 +136,12 @@ struct Contact {
 /// `normal · dir`, with the outward normals from outside and the inward ones from inside); on a
 /// tie, the edge that ends at the vertex. A ray along an edge therefore gets the normal of the
 /// edge it enters through, as in Box2D.
-pub(crate) fn cast_ring(vertices: &[DVec2], normals: &[DVec2], input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
+pub(crate) fn cast_ring(
+    vertices: &[DVec2],
+    normals: &[DVec2],
+    input: &CastInput,
+    crossings: Option<&mut Vec<Hit2>>,
+) -> Option<Hit2> {
     let ray = input.ray;
     if !ray.is_valid() || !(input.t_max >= 0.0) {
         return None;
@@ -120,12 +151,21 @@ pub(crate) fn cast_ring(vertices: &[DVec2], normals: &[DVec2], input: &CastInput
         match input.inside {
             Inside::Miss => return None,
             Inside::Solid if crossings.is_none() => {
-                return Some(Hit2 { t: 0.0, point: ray.origin, normal: DVec2::ZERO, edge: None });
+                return Some(Hit2 {
+                    t: 0.0,
+                    point: ray.origin,
+                    normal: DVec2::ZERO,
+                    edge: None,
+                });
             }
             _ => {}
         }
     }
-    let facing = if location == Location::Inside { -1.0 } else { 1.0 };
+    let facing = if location == Location::Inside {
+        -1.0
+    } else {
+        1.0
+    };
     let line = Line::new(ray.origin, ray.dir);
     let n = vertices.len();
     let mut contacts: Vec<Contact> = Vec::new();
@@ -158,16 +198,40 @@ pub(crate) fn cast_ring(vertices: &[DVec2], normals: &[DVec2], input: &CastInput
         let (si, sj) = (sides[i], sides[j]);
         if (si > 0.0 && sj < 0.0) || (si < 0.0 && sj > 0.0) {
             let t = line.crossing(vertices[i], vertices[j], si, sj);
-            consider(Contact { t, edge: i, next_edge: None }, &mut contacts, keep);
+            consider(
+                Contact {
+                    t,
+                    edge: i,
+                    next_edge: None,
+                },
+                &mut contacts,
+                keep,
+            );
         } else if si == 0.0 {
             // Vertex i is on the line: one contact, shared by edge i-1 (ending there) and edge i.
             let t = line.t_of(vertices[i]);
-            consider(Contact { t, edge: (i + n - 1) % n, next_edge: Some(i) }, &mut contacts, keep);
+            consider(
+                Contact {
+                    t,
+                    edge: (i + n - 1) % n,
+                    next_edge: Some(i),
+                },
+                &mut contacts,
+                keep,
+            );
             // Along edge i with the origin strictly inside it: the contact is the origin.
             if sj == 0.0 && location == Location::Boundary {
                 let (ti, tj) = (line.t_of(vertices[i]), line.t_of(vertices[j]));
                 if ti.min(tj) < 0.0 && ti.max(tj) > 0.0 {
-                    consider(Contact { t: 0.0, edge: i, next_edge: None }, &mut contacts, keep);
+                    consider(
+                        Contact {
+                            t: 0.0,
+                            edge: i,
+                            next_edge: None,
+                        },
+                        &mut contacts,
+                        keep,
+                    );
                 }
             }
         }
@@ -186,14 +250,24 @@ pub(crate) fn cast_ring(vertices: &[DVec2], normals: &[DVec2], input: &CastInput
         if facing > 0.0 && normal.dot(dir) > 0.0 {
             normal = -normal;
         }
-        Hit2 { t: c.t, point: ray.at(c.t), normal, edge: Some(edge) }
+        Hit2 {
+            t: c.t,
+            point: ray.at(c.t),
+            normal,
+            edge: Some(edge),
+        }
     };
     if let Some(out) = crossings {
         contacts.sort_by(|a, b| a.t.total_cmp(&b.t));
         out.extend(contacts.iter().map(to_hit));
     }
     if location == Location::Inside && input.inside == Inside::Solid {
-        return Some(Hit2 { t: 0.0, point: ray.origin, normal: DVec2::ZERO, edge: None });
+        return Some(Hit2 {
+            t: 0.0,
+            point: ray.origin,
+            normal: DVec2::ZERO,
+            edge: None,
+        });
     }
     best.map(|b| to_hit(&b))
 }

@@ -30,7 +30,11 @@ impl Segment {
             return Err(ShapeError::ZeroLength);
         }
         let u = d.normalize();
-        Ok(Self { a, b, normal: DVec2::new(u.y, -u.x) })
+        Ok(Self {
+            a,
+            b,
+            normal: DVec2::new(u.y, -u.x),
+        })
     }
 
     /// The first end.
@@ -50,8 +54,17 @@ impl Segment {
 
     fn hit(&self, input: &CastInput, t: f64, along: bool) -> Hit2 {
         let ray = input.ray;
-        let facing = if !along && self.normal.dot(ray.dir) > 0.0 { -self.normal } else { self.normal };
-        Hit2 { t, point: ray.at(t), normal: facing, edge: Some(0) }
+        let facing = if !along && self.normal.dot(ray.dir) > 0.0 {
+            -self.normal
+        } else {
+            self.normal
+        };
+        Hit2 {
+            t,
+            point: ray.at(t),
+            normal: facing,
+            edge: Some(0),
+        }
     }
 }
 
@@ -112,7 +125,10 @@ mod tests {
     #[test]
     fn crossing_hit_and_normal_faces_the_ray() {
         let from_left = seg().cast(&Ray2::new(v(-2.0, 0.5), v(1.0, 0.0))).unwrap();
-        assert_eq!((from_left.t, from_left.point, from_left.normal), (2.0, v(0.0, 0.5), v(-1.0, 0.0)));
+        assert_eq!(
+            (from_left.t, from_left.point, from_left.normal),
+            (2.0, v(0.0, 0.5), v(-1.0, 0.0))
+        );
         let from_right = seg().cast(&Ray2::new(v(2.0, 0.5), v(-1.0, 0.0))).unwrap();
         assert_eq!(from_right.normal, v(1.0, 0.0));
     }
@@ -121,7 +137,9 @@ mod tests {
     fn endpoints_count() {
         let hit = seg().cast(&Ray2::new(v(-2.0, -1.0), v(1.0, 0.0))).unwrap();
         assert_eq!(hit.point, v(0.0, -1.0));
-        assert!(seg().cast(&Ray2::new(v(-2.0, 1.0 + 1e-12), v(1.0, 0.0))).is_none());
+        assert!(seg()
+            .cast(&Ray2::new(v(-2.0, 1.0 + 1e-12), v(1.0, 0.0)))
+            .is_none());
     }
 
     #[test]
@@ -130,8 +148,16 @@ mod tests {
         assert_eq!((hit.t, hit.point), (2.0, v(0.0, -1.0)));
         let on = seg().cast(&Ray2::new(v(0.0, 0.5), v(0.0, 1.0))).unwrap();
         assert_eq!(on.t, 0.0);
-        assert!(seg().cast(&Ray2::new(v(0.0, 2.0), v(0.0, 1.0))).is_none(), "collinear but behind");
-        assert_eq!(seg().cast_all(&Ray2::new(v(0.0, -5.0), v(0.0, 1.0)), f64::INFINITY).len(), 2);
+        assert!(
+            seg().cast(&Ray2::new(v(0.0, 2.0), v(0.0, 1.0))).is_none(),
+            "collinear but behind"
+        );
+        assert_eq!(
+            seg()
+                .cast_all(&Ray2::new(v(0.0, -5.0), v(0.0, 1.0)), f64::INFINITY)
+                .len(),
+            2
+        );
     }
 
     #[test]
@@ -141,18 +167,33 @@ mod tests {
 
     #[test]
     fn zero_length_and_nan_are_errors() {
-        assert_eq!(Segment::new(v(1.0, 1.0), v(1.0, 1.0)), Err(ShapeError::ZeroLength));
-        assert_eq!(Segment::new(v(1e6, 1.0), v(1e6 + 1e-12, 1.0)), Err(ShapeError::ZeroLength));
-        assert_eq!(Segment::new(v(f64::NAN, 1.0), v(1.0, 1.0)), Err(ShapeError::NotFinite));
+        assert_eq!(
+            Segment::new(v(1.0, 1.0), v(1.0, 1.0)),
+            Err(ShapeError::ZeroLength)
+        );
+        assert_eq!(
+            Segment::new(v(1e6, 1.0), v(1e6 + 1e-12, 1.0)),
+            Err(ShapeError::ZeroLength)
+        );
+        assert_eq!(
+            Segment::new(v(f64::NAN, 1.0), v(1.0, 1.0)),
+            Err(ShapeError::NotFinite)
+        );
         // A tiny segment far from others is fine: the tolerance is relative.
         assert!(Segment::new(v(1e-9, 0.0), v(2e-9, 0.0)).is_ok());
     }
 
     #[test]
     fn t_max_bounds_the_hit_and_invalid_rays_miss() {
-        assert!(seg().cast_max(&Ray2::new(v(-2.0, 0.0), v(1.0, 0.0)), 1.5).is_none());
-        assert!(seg().cast_max(&Ray2::new(v(-2.0, 0.0), v(1.0, 0.0)), 2.0).is_some());
+        assert!(seg()
+            .cast_max(&Ray2::new(v(-2.0, 0.0), v(1.0, 0.0)), 1.5)
+            .is_none());
+        assert!(seg()
+            .cast_max(&Ray2::new(v(-2.0, 0.0), v(1.0, 0.0)), 2.0)
+            .is_some());
         assert!(seg().cast(&Ray2::new(v(-2.0, 0.0), DVec2::ZERO)).is_none());
-        assert!(seg().cast(&Ray2::new(v(-2.0, 0.0), v(f64::NAN, 0.0))).is_none());
+        assert!(seg()
+            .cast(&Ray2::new(v(-2.0, 0.0), v(f64::NAN, 0.0)))
+            .is_none());
     }
 }

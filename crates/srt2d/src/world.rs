@@ -90,14 +90,25 @@ impl World {
     pub fn new(shapes: Vec<Shape2>) -> Self {
         let bounds: Vec<(DVec2, DVec2)> = shapes.iter().map(Shape2::bounds).collect();
         let mut order: Vec<u32> = (0..shapes.len() as u32).collect();
-        let mut nodes = vec![Node { min: DVec2::ZERO, max: DVec2::ZERO, first: 0, count: 0 }];
+        let mut nodes = vec![Node {
+            min: DVec2::ZERO,
+            max: DVec2::ZERO,
+            first: 0,
+            count: 0,
+        }];
         let mut stack = vec![(0usize, 0usize, order.len())];
         while let Some((node, start, end)) = stack.pop() {
             let items = &mut order[start..end];
-            let (min, max) = items.iter().fold((DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)), |(lo, hi), &i| {
-                (lo.min(bounds[i as usize].0), hi.max(bounds[i as usize].1))
-            });
-            nodes[node] = Node { min, max, first: start as u32, count: items.len() as u32 };
+            let (min, max) = items.iter().fold(
+                (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+                |(lo, hi), &i| (lo.min(bounds[i as usize].0), hi.max(bounds[i as usize].1)),
+            );
+            nodes[node] = Node {
+                min,
+                max,
+                first: start as u32,
+                count: items.len() as u32,
+            };
             if items.len() <= LEAF_SIZE {
                 continue;
             }
@@ -116,7 +127,11 @@ impl World {
             stack.push((left, start, start + mid));
             stack.push((left + 1, start + mid, end));
         }
-        Self { shapes, nodes, order }
+        Self {
+            shapes,
+            nodes,
+            order,
+        }
     }
 
     /// The shapes, by id.
@@ -176,7 +191,8 @@ impl World {
         let mut best: Option<(usize, Hit2)> = None;
         self.traverse(ray, t_max, |id, limit| {
             let hit = self.shapes[id as usize].cast_max(ray, limit)?;
-            let better = best.is_none_or(|(bid, b)| hit.t < b.t || (hit.t == b.t && (id as usize) < bid));
+            let better =
+                best.is_none_or(|(bid, b)| hit.t < b.t || (hit.t == b.t && (id as usize) < bid));
             if better {
                 best = Some((id as usize, hit));
             }
@@ -188,7 +204,12 @@ impl World {
     /// Calls `callback(id, hit)` for every shape the ray hits within `t_max`, in no particular
     /// order (nearer subtrees first), until it returns [`Control::Stop`]; [`Control::Clip`]
     /// drops every later hit farther than this one.
-    pub fn cast_all(&self, ray: &Ray2, t_max: f64, mut callback: impl FnMut(usize, &Hit2) -> Control) {
+    pub fn cast_all(
+        &self,
+        ray: &Ray2,
+        t_max: f64,
+        mut callback: impl FnMut(usize, &Hit2) -> Control,
+    ) {
         self.traverse(ray, t_max, |id, limit| {
             let hit = self.shapes[id as usize].cast_max(ray, limit)?;
             match callback(id as usize, &hit) {
@@ -216,7 +237,16 @@ mod tests {
                 0 => Shape2::Segment(Segment::new(v(x, -1.0), v(x + 0.5, 1.0)).unwrap()),
                 1 => Shape2::Circle(Circle::new(v(x, 0.3), 0.8).unwrap()),
                 2 => Shape2::Aabb(Aabb::new(v(x - 0.5, -0.5), v(x + 0.5, 0.7)).unwrap()),
-                _ => Shape2::Polygon(Polygon::new(&[v(x - 1.0, -1.0), v(x + 1.0, -1.0), v(x, 0.0), v(x + 1.0, 1.0), v(x - 1.0, 1.0)]).unwrap()),
+                _ => Shape2::Polygon(
+                    Polygon::new(&[
+                        v(x - 1.0, -1.0),
+                        v(x + 1.0, -1.0),
+                        v(x, 0.0),
+                        v(x + 1.0, 1.0),
+                        v(x - 1.0, 1.0),
+                    ])
+                    .unwrap(),
+                ),
             });
         }
         World::new(shapes)
@@ -227,14 +257,22 @@ mod tests {
         let world = mixed_world();
         for k in 0..500 {
             let a = k as f64 * 0.7;
-            let ray = Ray2::new(v(-5.0 + (k % 37) as f64 * 3.3, (a * 1.3).sin() * 3.0), v(a.cos(), a.sin()));
+            let ray = Ray2::new(
+                v(-5.0 + (k % 37) as f64 * 3.3, (a * 1.3).sin() * 3.0),
+                v(a.cos(), a.sin()),
+            );
             let brute = world
                 .shapes()
                 .iter()
                 .enumerate()
                 .filter_map(|(i, s)| s.cast(&ray).map(|h| (i, h)))
                 .min_by(|a, b| a.1.t.total_cmp(&b.1.t).then(a.0.cmp(&b.0)));
-            assert_eq!(world.cast_closest(&ray, f64::INFINITY).map(|h| (h.0, h.1.t)), brute.map(|h| (h.0, h.1.t)));
+            assert_eq!(
+                world
+                    .cast_closest(&ray, f64::INFINITY)
+                    .map(|h| (h.0, h.1.t)),
+                brute.map(|h| (h.0, h.1.t))
+            );
         }
     }
 
@@ -260,12 +298,17 @@ mod tests {
             nearest = h.t;
             Control::Clip
         });
-        assert_eq!(nearest, world.cast_closest(&ray, f64::INFINITY).unwrap().1.t);
+        assert_eq!(
+            nearest,
+            world.cast_closest(&ray, f64::INFINITY).unwrap().1.t
+        );
     }
 
     #[test]
     fn empty_world_hits_nothing() {
         let world = World::new(Vec::new());
-        assert!(world.cast_closest(&Ray2::new(v(0.0, 0.0), v(1.0, 0.0)), f64::INFINITY).is_none());
+        assert!(world
+            .cast_closest(&Ray2::new(v(0.0, 0.0), v(1.0, 0.0)), f64::INFINITY)
+            .is_none());
     }
 }

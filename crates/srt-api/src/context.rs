@@ -95,10 +95,6 @@ fn finite(values: &[Real]) -> ApiResult {
     }
 }
 
-fn finite4(c: Rgba) -> ApiResult {
-    finite(&c.to_array())
-}
-
 impl Context {
     /// A context for images of `width`×`height` pixels, in OpenGL's initial state except that
     /// lighting is on and the scene ambient is 0 (as in the original SRT).
@@ -171,6 +167,19 @@ impl Context {
         } else {
             Ok(())
         }
+    }
+
+    /// Applies a state change that is not allowed between `begin` and `end`, if `valid`
+    /// (else `InvalidValue`), recording any error.
+    fn set_state(&mut self, valid: bool, apply: impl FnOnce(&mut Self)) -> ApiResult {
+        let r = self.outside_primitive().and_then(|_| {
+            if !valid {
+                return Err(ApiError::InvalidValue);
+            }
+            apply(self);
+            Ok(())
+        });
+        self.check(r)
     }
 
     // ----- image size ---------------------------------------------------------------------
@@ -436,29 +445,13 @@ impl Context {
 
     /// Chooses which light the light calls edit (0 by default, which the seed relies on).
     pub fn light_index(&mut self, index: usize) -> ApiResult {
-        let r = self.outside_primitive().and_then(|_| {
-            if index < MAX_LIGHTS {
-                self.light_index = index;
-                Ok(())
-            } else {
-                Err(ApiError::InvalidValue)
-            }
-        });
-        self.check(r)
+        self.set_state(index < MAX_LIGHTS, |c| c.light_index = index)
     }
 
     /// Turns light `index` on or off (light 0 is on at first, the others off, as GL's
     /// `GL_LIGHT0` is the one a lit GL program usually enables).
     pub fn enable_light(&mut self, index: usize, on: bool) -> ApiResult {
-        let r = self.outside_primitive().and_then(|_| {
-            if index < MAX_LIGHTS {
-                self.light_enabled[index] = on;
-                Ok(())
-            } else {
-                Err(ApiError::InvalidValue)
-            }
-        });
-        self.check(r)
+        self.set_state(index < MAX_LIGHTS, |c| c.light_enabled[index] = on)
     }
 
     /// The state of light `index`.
@@ -536,18 +529,13 @@ impl Context {
 
     /// The scene ambient `a_cs` (`glLightModel(GL_LIGHT_MODEL_AMBIENT)`); SRT's default is 0.
     pub fn light_model_ambient(&mut self, c: Rgba) -> ApiResult {
-        let r = self
-            .outside_primitive()
-            .and_then(|_| finite4(c))
-            .map(|_| self.scene_ambient = c);
-        self.check(r)
+        self.set_state(c.is_finite(), |ctx| ctx.scene_ambient = c)
     }
 
     /// Lighting on (the default, as in the original SRT) or off (hits show the material's
     /// diffuse colour).
     pub fn lighting_enabled(&mut self, on: bool) -> ApiResult {
-        let r = self.outside_primitive().map(|_| self.lighting = on);
-        self.check(r)
+        self.set_state(true, |c| c.lighting = on)
     }
 
     // ----- material (allowed between begin and end, as glMaterial is) ------------------------
@@ -640,11 +628,7 @@ impl Context {
 
     /// The clear colour: what rays that hit nothing see; its alpha is the background alpha.
     pub fn clear_color(&mut self, c: Rgba) -> ApiResult {
-        let r = self
-            .outside_primitive()
-            .and_then(|_| finite4(c))
-            .map(|_| self.clear_color = c);
-        self.check(r)
+        self.set_state(c.is_finite(), |ctx| ctx.clear_color = c)
     }
 
     /// The clear colour.
@@ -654,21 +638,12 @@ impl Context {
 
     /// Super sampling on or off (off by default, as in the seed).
     pub fn super_sampling_enabled(&mut self, on: bool) -> ApiResult {
-        let r = self.outside_primitive().map(|_| self.super_sampling = on);
-        self.check(r)
+        self.set_state(true, |c| c.super_sampling = on)
     }
 
     /// The super-sampling grid: `n`×`n` samples per pixel, 1 to 16 (2 by default).
     pub fn super_sampling(&mut self, n: u32) -> ApiResult {
-        let r = self.outside_primitive().and_then(|_| {
-            if (1..=16).contains(&n) {
-                self.super_sampling_n = n;
-                Ok(())
-            } else {
-                Err(ApiError::InvalidValue)
-            }
-        });
-        self.check(r)
+        self.set_state((1..=16).contains(&n), |c| c.super_sampling_n = n)
     }
 
     /// How the super samples are placed (regular grid by default).
@@ -677,41 +652,17 @@ impl Context {
             SuperSamplingMode::Adaptive { threshold } => threshold.is_finite() && threshold >= 0.0,
             _ => true,
         };
-        let r = self.outside_primitive().and_then(|_| {
-            if valid {
-                self.super_sampling_mode = mode;
-                Ok(())
-            } else {
-                Err(ApiError::InvalidValue)
-            }
-        });
-        self.check(r)
+        self.set_state(valid, |c| c.super_sampling_mode = mode)
     }
 
     /// Depth limit of the recursion, at least 1 (6 by default; primary rays are depth 1).
     pub fn max_depth(&mut self, depth: u32) -> ApiResult {
-        let r = self.outside_primitive().and_then(|_| {
-            if (1..=64).contains(&depth) {
-                self.max_depth = depth;
-                Ok(())
-            } else {
-                Err(ApiError::InvalidValue)
-            }
-        });
-        self.check(r)
+        self.set_state((1..=64).contains(&depth), |c| c.max_depth = depth)
     }
 
     /// Worker threads for rendering; 0 means one per core (the default).
     pub fn threads(&mut self, n: usize) -> ApiResult {
-        let r = self.outside_primitive().and_then(|_| {
-            if n <= 1024 {
-                self.threads = n;
-                Ok(())
-            } else {
-                Err(ApiError::InvalidValue)
-            }
-        });
-        self.check(r)
+        self.set_state(n <= 1024, |c| c.threads = n)
     }
 
     /// The render settings that the state describes.

@@ -2,99 +2,14 @@
 //! example programs in examples/c build against both libsrt.a and libsrt.so, run headless, and
 //! produce the same bytes as the Rust API; the error and memory programs pass.
 
+mod common;
+
+use common::{build, cc, include_dir, lib_dir, precision_flags, Link};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .canonicalize()
-        .unwrap()
-}
-
-fn include_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("include")
-}
-
-/// target/<profile>/deps, where `cargo test` leaves libsrt.a and libsrt.so built from the
-/// same sources as this test (target/<profile> itself may hold older ones from `cargo build`).
-fn lib_dir() -> PathBuf {
-    std::env::current_exe()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .to_path_buf()
-}
-
-fn cc() -> String {
-    std::env::var("CC").unwrap_or_else(|_| "cc".into())
-}
-
 fn out_dir() -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("c_programs");
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn precision_flags() -> Vec<&'static str> {
-    if cfg!(feature = "single") {
-        vec!["-DSRT_SINGLE"]
-    } else {
-        vec![]
-    }
-}
-
-#[derive(Clone, Copy, Debug)]
-enum Link {
-    Static,
-    Shared,
-}
-
-/// Compiles examples/c/NAME.c against the library, warnings as errors.
-fn build(name: &str, link: Link) -> PathBuf {
-    let src = repo().join("examples/c").join(format!("{name}.c"));
-    let exe = out_dir().join(format!("{name}-{link:?}"));
-    let lib = lib_dir();
-    let mut cmd = Command::new(cc());
-    cmd.args([
-        "-std=c89",
-        "-Wall",
-        "-Wextra",
-        "-pedantic",
-        "-Werror",
-        "-O1",
-    ])
-    .args(precision_flags());
-    cmd.arg("-I")
-        .arg(include_dir())
-        .arg(&src)
-        .arg("-o")
-        .arg(&exe);
-    match link {
-        Link::Static => {
-            let a = lib.join("libsrt.a");
-            assert!(
-                a.exists(),
-                "{} is missing: cargo builds it with the tests",
-                a.display()
-            );
-            cmd.arg(a).args(["-lpthread", "-ldl", "-lm"]);
-        }
-        Link::Shared => {
-            assert!(lib.join("libsrt.so").exists());
-            cmd.arg("-L")
-                .arg(&lib)
-                .arg("-lsrt")
-                .arg(format!("-Wl,-rpath,{}", lib.display()));
-        }
-    }
-    let out = cmd.output().expect("a C compiler (cc) runs");
-    assert!(
-        out.status.success(),
-        "{cmd:?} failed:\n{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    exe
+    common::out_dir("c_programs")
 }
 
 fn run(exe: &Path, args: &[&Path]) -> String {
@@ -177,7 +92,7 @@ fn rust_png(build: fn(&mut srt_api::Context) -> srt_api::ApiResult) -> Vec<u8> {
 fn seed_program_matches_the_rust_api_byte_for_byte() {
     let expected = rust_png(srt_api::demo::seed);
     for link in [Link::Static, Link::Shared] {
-        let exe = build("seed", link);
+        let exe = build("seed", link, &out_dir());
         let png = out_dir().join(format!("seed-{link:?}.png"));
         run(&exe, &[&png]);
         assert!(
@@ -191,7 +106,7 @@ fn seed_program_matches_the_rust_api_byte_for_byte() {
 fn original_demo_matches_the_rust_api_byte_for_byte() {
     let expected = rust_png(srt_api::demo::original_demo);
     for link in [Link::Static, Link::Shared] {
-        let exe = build("demo", link);
+        let exe = build("demo", link, &out_dir());
         let png = out_dir().join(format!("demo-{link:?}.png"));
         let stdout = run(&exe, &[&png]);
         assert!(stdout.contains("rendered"));
@@ -204,12 +119,12 @@ fn original_demo_matches_the_rust_api_byte_for_byte() {
 
 #[test]
 fn every_error_case_sets_its_code_and_nothing_crashes() {
-    let out = run(&build("errors", Link::Static), &[]);
+    let out = run(&build("errors", Link::Static, &out_dir()), &[]);
     assert!(out.contains("all error checks passed"), "{out}");
 }
 
 #[test]
 fn a_thousand_scenes_do_not_grow_the_process() {
-    let out = run(&build("many_scenes", Link::Shared), &[]);
+    let out = run(&build("many_scenes", Link::Shared, &out_dir()), &[]);
     assert!(out.contains("after 1000"), "{out}");
 }

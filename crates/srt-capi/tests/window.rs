@@ -2,8 +2,11 @@
 //! taken after the render matches the PNG it saved within 1/255. Skipped, with a message, when
 //! Xvfb or xwd is not installed (`.ci/run` installs them: `apt-get install xvfb x11-apps`).
 
+mod common;
+
+use common::{build, lib_dir, Link};
 use std::io::{BufRead, BufReader};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
@@ -20,39 +23,6 @@ impl Drop for Killed {
         let _ = self.0.kill();
         let _ = self.0.wait();
     }
-}
-
-fn lib_dir() -> PathBuf {
-    std::env::current_exe()
-        .unwrap()
-        .parent()
-        .unwrap()
-        .to_path_buf()
-}
-
-fn build_demo() -> PathBuf {
-    let repo = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let out = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("window");
-    std::fs::create_dir_all(&out).unwrap();
-    let exe = out.join("demo-window");
-    let mut cmd = Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()));
-    if cfg!(feature = "single") {
-        cmd.arg("-DSRT_SINGLE");
-    }
-    let status = cmd
-        .arg("-I")
-        .arg(Path::new(env!("CARGO_MANIFEST_DIR")).join("include"))
-        .arg(repo.join("examples/c/demo.c"))
-        .arg("-o")
-        .arg(&exe)
-        .arg("-L")
-        .arg(lib_dir())
-        .arg("-lsrt")
-        .arg(format!("-Wl,-rpath,{}", lib_dir().display()))
-        .status()
-        .unwrap();
-    assert!(status.success());
-    exe
 }
 
 /// An XWD screenshot as (width, height, 0xRRGGBB pixels).
@@ -128,7 +98,7 @@ fn demo_window_shows_the_rendered_image() {
     }
 
     let png_path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("window/demo-window.png");
-    let demo = Command::new(build_demo())
+    let demo = Command::new(build("demo", Link::Shared, &common::out_dir("window")))
         .arg(&png_path)
         .env("DISPLAY", &display)
         .env_remove("SRT_HEADLESS")

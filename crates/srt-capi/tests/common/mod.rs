@@ -1,0 +1,106 @@
+//! Building the C examples against the libsrt that `cargo test` just built (shared by the
+//! test binaries; each uses part of it).
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// target/<profile>/deps, where `cargo test` leaves libsrt.a and libsrt.so built from the
+/// same sources as the test (target/<profile> itself may hold older ones from `cargo build`).
+pub fn lib_dir() -> PathBuf {
+    std::env::current_exe()
+        .unwrap()
+        .parent()
+        .unwrap()
+        .to_path_buf()
+}
+
+/// The repository root.
+pub fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .canonicalize()
+        .unwrap()
+}
+
+/// crates/srt-capi/include.
+pub fn include_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("include")
+}
+
+/// The C compiler: $CC or cc.
+pub fn cc() -> String {
+    std::env::var("CC").unwrap_or_else(|_| "cc".into())
+}
+
+/// A scratch directory for this test binary.
+pub fn out_dir(name: &str) -> PathBuf {
+    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// -DSRT_SINGLE when the library is single precision.
+pub fn precision_flags() -> Vec<&'static str> {
+    if cfg!(feature = "single") {
+        vec!["-DSRT_SINGLE"]
+    } else {
+        vec![]
+    }
+}
+
+/// How a C program links libsrt.
+#[derive(Clone, Copy, Debug)]
+pub enum Link {
+    /// libsrt.a
+    Static,
+    /// libsrt.so, found through an rpath
+    Shared,
+}
+
+/// Compiles examples/c/NAME.c against the library into `dir`, warnings as errors.
+pub fn build(name: &str, link: Link, dir: &Path) -> PathBuf {
+    let src = repo().join("examples/c").join(format!("{name}.c"));
+    let exe = dir.join(format!("{name}-{link:?}"));
+    let lib = lib_dir();
+    let mut cmd = Command::new(cc());
+    cmd.args([
+        "-std=c89",
+        "-Wall",
+        "-Wextra",
+        "-pedantic",
+        "-Werror",
+        "-O1",
+    ])
+    .args(precision_flags());
+    cmd.arg("-I")
+        .arg(include_dir())
+        .arg(&src)
+        .arg("-o")
+        .arg(&exe);
+    match link {
+        Link::Static => {
+            let a = lib.join("libsrt.a");
+            assert!(
+                a.exists(),
+                "{} is missing: cargo builds it with the tests",
+                a.display()
+            );
+            cmd.arg(a).args(["-lpthread", "-ldl", "-lm"]);
+        }
+        Link::Shared => {
+            assert!(lib.join("libsrt.so").exists());
+            cmd.arg("-L")
+                .arg(&lib)
+                .arg("-lsrt")
+                .arg(format!("-Wl,-rpath,{}", lib.display()));
+        }
+    }
+    let out = cmd.output().expect("a C compiler (cc) runs");
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    exe
+}

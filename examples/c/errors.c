@@ -59,7 +59,7 @@ int main(void)
     EXPECT(srtMatShininess(200), SRT_INVALID_VALUE);
     EXPECT(srtMatDiffuse4(nan, 0, 0, 1), SRT_INVALID_VALUE);
     EXPECT(srtLightSpotCutoff(120), SRT_INVALID_VALUE);
-    EXPECT(srtLightIndex(8), SRT_INVALID_VALUE);
+    EXPECT(srtLightIndex(32), SRT_INVALID_VALUE); /* 32 lights: 0 to 31 */
     EXPECT(srtLightIndex(-1), SRT_INVALID_VALUE);
     EXPECT(srtEnableLight(99), SRT_INVALID_VALUE);
     EXPECT(srtSuperSampling(-2), SRT_INVALID_VALUE);

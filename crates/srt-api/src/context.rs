@@ -8,8 +8,8 @@ use srt_core::scene::{Scene, SceneParts};
 use srt_core::shape::{Cone, OrientedBox, Polygon, Shape, Sphere, Triangle, TriangleAttributes};
 use std::sync::Arc;
 
-/// Lights a context has (GL's minimum is 8).
-pub const MAX_LIGHTS: usize = 8;
+/// Lights a context has (GL's minimum is 8; scene files may have more).
+pub const MAX_LIGHTS: usize = 32;
 /// Depth of each matrix stack (Mesa's value for both).
 pub const MAX_STACK_DEPTH: usize = 32;
 

@@ -21,7 +21,9 @@ mod context;
 pub mod demo;
 mod enums;
 mod error;
+mod sink;
 
 pub use context::{ApiResult, Context, MAX_LIGHTS, MAX_STACK_DEPTH};
 pub use enums::{MatrixMode, Primitive, SuperSamplingMode};
 pub use error::ApiError;
+pub use sink::SceneSink;

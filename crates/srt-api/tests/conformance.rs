@@ -137,7 +137,10 @@ fn bad_enums_and_values_leave_state_unchanged() {
     assert_eq!(ctx.spot_exponent(-1.0), Err(ApiError::InvalidValue));
     assert_eq!(ctx.attenuation(-1.0, 0.0, 0.0), Err(ApiError::InvalidValue));
     assert_eq!(ctx.light(0).unwrap().0.spot_cutoff, 180.0);
-    assert_eq!(ctx.light_index(8), Err(ApiError::InvalidValue));
+    assert_eq!(
+        ctx.light_index(srt_api::MAX_LIGHTS),
+        Err(ApiError::InvalidValue)
+    );
     assert_eq!(ctx.perspective(0.0, 1.0, 1.0), Err(ApiError::InvalidValue));
     assert_eq!(
         ctx.perspective(45.0, 1.0, -1.0),

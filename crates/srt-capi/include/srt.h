@@ -330,7 +330,7 @@ void srtPushMatrix(void);
 void srtPopMatrix(void);
 
 /*
- Chooses which light (0 to 7) the light calls edit.
+ Chooses which light (0 to 31) the light calls edit.
  */
 void srtLightIndex(int index);
 

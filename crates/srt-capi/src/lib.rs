@@ -697,7 +697,7 @@ pub extern "C" fn srtPopMatrix() {
 
 // ----- lights ---------------------------------------------------------------------------------
 
-/// Chooses which light (0 to 7) the light calls edit.
+/// Chooses which light (0 to 31) the light calls edit.
 #[no_mangle]
 pub extern "C" fn srtLightIndex(index: c_int) {
     with_context(|c| {

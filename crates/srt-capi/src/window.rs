@@ -153,8 +153,17 @@ fn copy_tile(buffer: &mut [u32], width: usize, tile: &Tile) {
 /// Renders `ctx`'s scene, showing each tile in `window` as soon as it is done, and the whole
 /// image at the end. Headless, it just renders.
 pub fn render_into(window: &mut Window, ctx: &mut Context) -> ApiResult<RenderOutput> {
+    render_into_with(window, ctx, &|_, _, _| {})
+}
+
+/// [`render_into`], also calling `on_tile(tile, done, total)` for each finished tile.
+pub fn render_into_with(
+    window: &mut Window,
+    ctx: &mut Context,
+    on_tile: &(dyn Fn(&Tile, usize, usize) + Sync),
+) -> ApiResult<RenderOutput> {
     if window.handle.is_none() {
-        let out = ctx.render()?;
+        let out = ctx.render_with(on_tile)?;
         window.set_image(&out.image);
         return Ok(out);
     }
@@ -163,7 +172,8 @@ pub fn render_into(window: &mut Window, ctx: &mut Context) -> ApiResult<RenderOu
     let done = AtomicBool::new(false);
     let result = std::thread::scope(|s| {
         let worker = s.spawn(|| {
-            let out = ctx.render_with(&|tile: &Tile, _, _| {
+            let out = ctx.render_with(&|tile: &Tile, done, total| {
+                on_tile(tile, done, total);
                 if tile.x as usize + tile.width as usize <= w
                     && tile.y as usize + tile.height as usize <= h
                 {

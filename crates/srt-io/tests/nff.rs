@@ -1,0 +1,352 @@
+//! The NFF loader, tested by the calls it makes (a recording sink, no rendering), by its
+//! errors and warnings, and by fuzzing with arbitrary and mutated files.
+
+use proptest::prelude::*;
+use srt_api::{ApiResult, Context, SceneSink};
+use srt_core::material::Material;
+use srt_core::math::{Real, Rgba, Vec3, Vec4};
+use srt_core::shape::TriangleAttributes;
+
+#[derive(Debug, PartialEq, Clone)]
+enum Call {
+    Size(u32, u32),
+    Perspective(Real, Real, Real),
+    LookAt(Vec3, Vec3, Vec3),
+    Clear(Rgba),
+    Ambient(Rgba),
+    Depth(u32),
+    Begin,
+    LightIndex(usize),
+    Enable(usize, bool),
+    LightAmbient(Rgba),
+    LightDiffuse(Rgba),
+    LightSpecular(Rgba),
+    LightPosition(Vec4),
+    Material(Material),
+    Sphere(Vec3, Real),
+    Polygon(Vec<Vec3>),
+    Cone(Vec3, Real, Vec3, Real),
+    Triangle([Vec3; 3], bool),
+    End,
+}
+
+#[derive(Default)]
+struct Recorder(Vec<Call>);
+
+impl SceneSink for Recorder {
+    fn set_size(&mut self, w: u32, h: u32) -> ApiResult {
+        self.0.push(Call::Size(w, h));
+        Ok(())
+    }
+    fn perspective(&mut self, f: Real, a: Real, n: Real) -> ApiResult {
+        self.0.push(Call::Perspective(f, a, n));
+        Ok(())
+    }
+    fn look_at(&mut self, e: Vec3, c: Vec3, u: Vec3) -> ApiResult {
+        self.0.push(Call::LookAt(e, c, u));
+        Ok(())
+    }
+    fn clear_color(&mut self, c: Rgba) -> ApiResult {
+        self.0.push(Call::Clear(c));
+        Ok(())
+    }
+    fn light_model_ambient(&mut self, c: Rgba) -> ApiResult {
+        self.0.push(Call::Ambient(c));
+        Ok(())
+    }
+    fn max_depth(&mut self, d: u32) -> ApiResult {
+        self.0.push(Call::Depth(d));
+        Ok(())
+    }
+    fn begin_scene(&mut self) -> ApiResult {
+        self.0.push(Call::Begin);
+        Ok(())
+    }
+    fn light_index(&mut self, i: usize) -> ApiResult {
+        self.0.push(Call::LightIndex(i));
+        Ok(())
+    }
+    fn enable_light(&mut self, i: usize, on: bool) -> ApiResult {
+        self.0.push(Call::Enable(i, on));
+        Ok(())
+    }
+    fn light_ambient(&mut self, c: Rgba) -> ApiResult {
+        self.0.push(Call::LightAmbient(c));
+        Ok(())
+    }
+    fn light_diffuse(&mut self, c: Rgba) -> ApiResult {
+        self.0.push(Call::LightDiffuse(c));
+        Ok(())
+    }
+    fn light_specular(&mut self, c: Rgba) -> ApiResult {
+        self.0.push(Call::LightSpecular(c));
+        Ok(())
+    }
+    fn light_position(&mut self, p: Vec4) -> ApiResult {
+        self.0.push(Call::LightPosition(p));
+        Ok(())
+    }
+    fn set_material(&mut self, m: Material) -> ApiResult {
+        self.0.push(Call::Material(m));
+        Ok(())
+    }
+    fn create_sphere(&mut self, c: Vec3, r: Real) -> ApiResult {
+        self.0.push(Call::Sphere(c, r));
+        Ok(())
+    }
+    fn create_polygon(&mut self, v: &[Vec3]) -> ApiResult {
+        self.0.push(Call::Polygon(v.to_vec()));
+        Ok(())
+    }
+    fn create_cone(&mut self, b: Vec3, br: Real, a: Vec3, ar: Real) -> ApiResult {
+        self.0.push(Call::Cone(b, br, a, ar));
+        Ok(())
+    }
+    fn create_triangle(&mut self, v: [Vec3; 3], a: TriangleAttributes) -> ApiResult {
+        self.0.push(Call::Triangle(v, a.normals.is_some()));
+        Ok(())
+    }
+    fn end_scene(&mut self) -> ApiResult {
+        self.0.push(Call::End);
+        Ok(())
+    }
+}
+
+const EVERY_ENTITY: &str = include_str!("data/every_entity.nff");
+
+fn v(x: Real, y: Real, z: Real) -> Vec3 {
+    Vec3::new(x, y, z)
+}
+
+#[test]
+fn every_entity_makes_the_calls_a_user_would() {
+    let mut rec = Recorder::default();
+    let report = srt_io::load_nff(
+        "every_entity.nff",
+        EVERY_ENTITY,
+        Default::default(),
+        &mut rec,
+    )
+    .unwrap();
+    assert_eq!(
+        (report.shapes, report.lights, report.size),
+        (4, 2, (64, 48))
+    );
+    assert!(report.warnings.is_empty(), "{:?}", report.warnings);
+    let calls = &rec.0;
+    assert_eq!(calls[0], Call::Size(64, 48));
+    // The angle is between pixel-row centres: the lens is a little wider than 40 degrees.
+    let Call::Perspective(fovy, aspect, near) = calls[1] else {
+        panic!("{:?}", calls[1])
+    };
+    let expected = 2.0
+        * ((20.0 as Real).to_radians().tan() * 48.0 / 47.0)
+            .atan()
+            .to_degrees();
+    assert!((fovy - expected).abs() < 1e-9 && (aspect - 64.0 / 48.0).abs() < 1e-12 && near == 0.5);
+    assert_eq!(
+        calls[2],
+        Call::LookAt(v(0.0, -8.0, 3.0), v(0.0, 0.0, 0.0), v(0.0, 0.0, 1.0))
+    );
+    assert_eq!(calls[3], Call::Clear(Rgba::new(0.1, 0.2, 0.3, 1.0)));
+    assert_eq!(calls[4], Call::Ambient(Rgba::ONE));
+    assert_eq!(calls[5], Call::Depth(5));
+    assert_eq!(calls[6], Call::Begin);
+    // Two lights of intensity sqrt(2) / 4, the second tinted.
+    let i = (2.0 as Real).sqrt() / 4.0;
+    assert!(calls.contains(&Call::LightDiffuse(Rgba::new(i, i, i, 1.0))));
+    assert!(calls.contains(&Call::LightDiffuse(Rgba::new(i, i * 0.5, i * 0.25, 1.0))));
+    assert!(calls.contains(&Call::LightPosition(Vec4::new(-5.0, -5.0, 10.0, 1.0))));
+    // The first fill: diffuse Kd·rgb, specular and reflectivity Ks, ambient intensity·rgb.
+    let materials: Vec<&Material> = calls
+        .iter()
+        .filter_map(|c| {
+            if let Call::Material(m) = c {
+                Some(m)
+            } else {
+                None
+            }
+        })
+        .collect();
+    assert_eq!(materials.len(), 2);
+    assert_eq!(materials[0].diffuse, Rgba::new(0.8, 0.0, 0.0, 1.0));
+    assert_eq!(
+        (materials[0].reflectivity, materials[0].shininess),
+        (0.2, 20.0)
+    );
+    assert!((materials[0].ambient.x - i).abs() < 1e-12);
+    assert_eq!(
+        (
+            materials[1].transmission,
+            materials[1].refraction_index,
+            materials[1].shininess
+        ),
+        (0.5, 1.5, 128.0)
+    );
+    assert!(calls.contains(&Call::Sphere(v(0.0, 0.0, 1.0), 1.0)));
+    assert!(calls.contains(&Call::Cone(v(0.0, 0.0, -1.0), 0.5, v(0.0, 0.0, 0.0), 0.25)));
+    assert!(calls
+        .iter()
+        .any(|c| matches!(c, Call::Polygon(p) if p.len() == 6)));
+    assert!(
+        calls.iter().any(|c| matches!(c, Call::Triangle(_, true))),
+        "pp makes smooth triangles"
+    );
+    assert!(!calls.contains(&Call::End), "the caller ends the scene");
+}
+
+#[test]
+fn the_fixture_renders() {
+    let mut ctx = Context::default();
+    srt_io::load_nff(
+        "every_entity.nff",
+        EVERY_ENTITY,
+        Default::default(),
+        &mut ctx,
+    )
+    .unwrap();
+    let scene = ctx.end_scene().unwrap();
+    assert_eq!(scene.shapes().len(), 4);
+    let img = ctx.render().unwrap().image;
+    assert_eq!((img.width(), img.height()), (64, 48));
+    assert!(img.pixels().iter().flatten().all(|v| v.is_finite()));
+    let c = img.pixel(32, 20);
+    assert!(
+        c[0] > c[1] && c[0] > c[2],
+        "the red sphere is in the middle: {c:?}"
+    );
+}
+
+fn error_of(text: &str) -> String {
+    srt_io::load_nff(
+        "bad.nff",
+        text,
+        Default::default(),
+        &mut Recorder::default(),
+    )
+    .unwrap_err()
+    .to_string()
+}
+
+#[test]
+fn malformed_files_say_where_and_what_was_expected() {
+    let view = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\n";
+    let cases = [
+        (
+            "v\nfrom 0 0\nat 0 0 0\n",
+            "bad.nff:3:1: expected the eye (from) z (a number), found 'at'",
+        ),
+        (
+            "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\n",
+            "bad.nff:6:9: expected 'resolution' in the view ('v'), found the end of the file",
+        ),
+        ("s 0 0 0 1\n", "bad.nff:1:10: no view ('v') in the file"),
+        (
+            "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 200\nhither 1\nresolution 8 8\n",
+            "bad.nff:5:1: the view angle must be between 0 and 180 degrees, not 200",
+        ),
+        ("nff\nversion 2.0\n", "bad.nff:1:1: this is Sense8's NFF"),
+    ];
+    for (text, expected) in cases {
+        let e = error_of(text);
+        assert!(
+            e.starts_with(expected),
+            "{text:?}:\n got {e}\nwant {expected}"
+        );
+    }
+    let e = error_of(&format!("{view}s 1 2 x 4\n"));
+    assert!(
+        e.starts_with("bad.nff:8:7: expected the sphere centre z (a number), found 'x'"),
+        "{e}"
+    );
+    assert!(
+        e.contains("\n    s 1 2 x 4\n          ^"),
+        "the line and a caret: {e}"
+    );
+    let e = error_of(&format!("{view}p 4\n0 0 0\n1 0 0\n"));
+    assert!(
+        e.contains("expected a polygon vertex x, found the end of the file"),
+        "{e}"
+    );
+    let e = error_of(&format!("{view}p 99999999999\n"));
+    assert!(
+        e.contains("the polygon's vertex count 99999999999 is more than"),
+        "{e}"
+    );
+    let e = error_of(&format!("{view}f 1 1 1 1 0 0 0.5 0\n"));
+    assert!(
+        e.contains("a transmitting surface needs a positive index of refraction"),
+        "{e}"
+    );
+}
+
+#[test]
+fn unknown_statements_warn_once_per_kind_and_degenerate_shapes_are_skipped() {
+    let text = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\n\
+                zz 1 2 3\nzz 4\nqq\ns 0 0 0 1\n";
+    let mut ctx = Context::default();
+    let report = srt_io::load_nff("w.nff", text, Default::default(), &mut ctx).unwrap();
+    let messages: Vec<String> = report.warnings.iter().map(|w| w.to_string()).collect();
+    assert_eq!(messages.len(), 2, "{messages:?}");
+    assert!(messages[0].starts_with("w.nff:8:1: warning: unknown statement 'zz'"));
+    assert!(messages[1].starts_with("w.nff:10:1: warning: unknown statement 'qq'"));
+    assert_eq!(report.shapes, 1);
+    let text = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\ns 0 0 0 0\np 3\n0 0 0\n1 0 0\n2 0 0\n";
+    let report =
+        srt_io::load_nff("d.nff", text, Default::default(), &mut Context::default()).unwrap();
+    assert_eq!(report.shapes, 0);
+    assert_eq!(report.warnings.len(), 2, "{:?}", report.warnings);
+    assert!(report.warnings[0]
+        .to_string()
+        .starts_with("d.nff:8:1: warning: degenerate sphere skipped"));
+}
+
+#[test]
+fn format_is_detected_from_the_content() {
+    use srt_io::{detect_format, Format};
+    assert_eq!(detect_format(EVERY_ENTITY), Some(Format::Nff));
+    assert_eq!(detect_format("# x\nv 1 2 3\nf 1 2 3\n"), Some(Format::Obj));
+    assert_eq!(detect_format("mtllib a.mtl\n"), Some(Format::Obj));
+    assert_eq!(detect_format("hello\n"), None);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 300, ..ProptestConfig::default() })]
+
+    /// Arbitrary text never panics or hangs: it loads or gives an error with a location.
+    #[test]
+    fn arbitrary_text_never_panics(text in "[ -~\n]{0,400}") {
+        let mut ctx = Context::with_size(8, 8).unwrap();
+        if let Err(e) = srt_io::load_nff("fuzz.nff", &text, Default::default(), &mut ctx) {
+            prop_assert!(e.to_string().starts_with("fuzz.nff:"));
+        }
+    }
+
+    /// The fixture with bytes replaced, inserted or deleted loads or fails cleanly, and what
+    /// loads renders without NaN.
+    #[test]
+    fn mutated_files_fail_cleanly(edits in prop::collection::vec((0usize..2000, 0u8..3, "[ -~\n]{1,3}"), 1..6)) {
+        let mut text = EVERY_ENTITY.to_string();
+        for (pos, kind, s) in edits {
+            let mut p = pos % (text.len() + 1);
+            while !text.is_char_boundary(p) { p -= 1; }
+            match kind {
+                0 => text.insert_str(p, &s),
+                1 => { let end = (p + s.len()).min(text.len()); if text.is_char_boundary(end) { text.replace_range(p..end, ""); } }
+                _ => { let end = (p + s.len()).min(text.len()); if text.is_char_boundary(end) { text.replace_range(p..end, &s); } }
+            }
+        }
+        let mut ctx = Context::default();
+        match srt_io::load_nff("m.nff", &text, srt_io::NffOptions { size: Some((16, 12)) }, &mut ctx) {
+            Ok(_) => {
+                ctx.get_error();
+                if ctx.end_scene().is_ok() {
+                    if let Ok(out) = ctx.render() {
+                        prop_assert!(out.image.pixels().iter().flatten().all(|v| v.is_finite()));
+                    }
+                }
+            }
+            Err(e) => prop_assert!(e.to_string().starts_with("m.nff:")),
+        }
+    }
+}

@@ -1,0 +1,116 @@
+//! The five SPD scenes against the SPD's own reference images: the same coverage (background
+//! versus objects) within 4% of the pixels. Reads ../shared/data/spd; skips with a message
+//! when it is absent (a user's clone has no ../shared).
+//!
+//! Coverage here is geometric, not a colour guess: a pixel is covered when its centre ray
+//! reaches an opaque object, directly or through glass along the refracted path (the reference
+//! images show the plain background wherever glass shows the sky). In the reference a pixel is
+//! covered when it is not the background colour. A diff image is written to target/tmp for
+//! every scene. The budget is 4%: mount's glass spheres differ on about 3% (their rims, where
+//! the reference shows reflections at grazing angles, as a Fresnel term would, and SRT's
+//! straight refraction sees the sky); the other scenes on under 2%.
+
+use srt_api::Context;
+use srt_core::math::{Ray, Real, OFFSET_RELATIVE};
+use srt_core::render::{reflect, refract};
+use srt_core::scene::Scene;
+use std::path::PathBuf;
+
+fn spd_dir() -> Option<PathBuf> {
+    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/spd");
+    d.is_dir().then_some(d)
+}
+
+/// Whether a ray sees an opaque object, directly or through glass along the refracted path
+/// (the reflected one under total internal reflection), depth 5 as the SPD's.
+fn sees_opaque(scene: &Scene, ray: Ray, depth: u32) -> bool {
+    let Some((id, t)) = scene.intersect(&ray, 0.0, Real::INFINITY) else {
+        return false;
+    };
+    let m = scene.material(id);
+    if m.transmission <= 0.0 || depth >= 5 {
+        return true;
+    }
+    let sp = scene.shapes()[id as usize].surface(&ray, t);
+    let d = ray.dir.normalize();
+    let entering = sp.normal.dot(d) < 0.0;
+    let n = if entering { sp.normal } else { -sp.normal };
+    let eta = if entering {
+        1.0 / m.refraction_index
+    } else {
+        m.refraction_index
+    };
+    let eps = OFFSET_RELATIVE * (sp.point.abs().max_element() + t);
+    match refract(d, n, eta) {
+        None => sees_opaque(
+            scene,
+            Ray::new(sp.point + n * eps, reflect(d, n)),
+            depth + 1,
+        ),
+        Some(dir) => sees_opaque(scene, Ray::new(sp.point - n * eps, dir), depth + 1),
+    }
+}
+
+#[test]
+fn spd_scenes_cover_what_the_reference_images_cover() {
+    let Some(dir) = spd_dir() else {
+        eprintln!("skipping the SPD comparison: ../shared/data/spd is not here");
+        return;
+    };
+    for name in ["balls", "gears", "mount", "teapot", "tetra"] {
+        let text = std::fs::read_to_string(dir.join(format!("{name}.nff"))).unwrap();
+        let mut ctx = Context::default();
+        let report = srt_io::load_nff(name, &text, Default::default(), &mut ctx).unwrap();
+        let scene = ctx.end_scene().unwrap();
+        let (w, h) = report.size;
+        let decoder = png::Decoder::new(std::io::BufReader::new(
+            std::fs::File::open(dir.join(format!("{name}.reference.png"))).unwrap(),
+        ));
+        let mut reader = decoder.read_info().unwrap();
+        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        assert_eq!(
+            (info.width, info.height),
+            (w, h),
+            "{name}: the reference is the scene's resolution"
+        );
+        let channels = info.color_type.samples();
+        let bg = scene.parts().background;
+        let bg8 = [bg.x, bg.y, bg.z].map(|v| (v * 255.0).round() as i32);
+        let rays = scene.camera().ray_generator(w, h).unwrap();
+        let mut mismatched = 0;
+        // The diff image: red where only we see an object, green where only the reference does.
+        let mut diff = vec![0u8; (w * h * 3) as usize];
+        for y in 0..h {
+            for x in 0..w {
+                let i = (y * w + x) as usize * channels;
+                let reference = (0..3).any(|c| (buf[i + c] as i32 - bg8[c]).abs() > 3);
+                let ours = sees_opaque(&scene, rays.ray(x as Real + 0.5, y as Real + 0.5), 1);
+                mismatched += usize::from(reference != ours);
+                let o = (y * w + x) as usize * 3;
+                diff[o..o + 3].copy_from_slice(&match (ours, reference) {
+                    (true, false) => [255, 0, 0],
+                    (false, true) => [0, 255, 0],
+                    (true, true) => [110, 110, 110],
+                    (false, false) => [30, 30, 30],
+                });
+            }
+        }
+        let diff_path = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
+            .join(format!("spd-{name}-coverage-diff.png"));
+        let mut enc = png::Encoder::new(std::fs::File::create(&diff_path).unwrap(), w, h);
+        enc.set_color(png::ColorType::Rgb);
+        enc.write_header().unwrap().write_image_data(&diff).unwrap();
+        let fraction = mismatched as f64 / (w * h) as f64;
+        eprintln!(
+            "{name}: coverage differs from the reference on {:.2}% of pixels",
+            100.0 * fraction
+        );
+        assert!(
+            fraction < 0.04,
+            "{name}: coverage differs on {:.2}% of the pixels; see {}",
+            100.0 * fraction,
+            diff_path.display()
+        );
+    }
+}

@@ -8,6 +8,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use srt::window::Window;
 use srt_api::{Context, SuperSamplingMode};
 use srt_core::image::PngOptions;
+use srt_core::math::Real;
 use srt_core::render::{RenderOutput, Tile};
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -30,7 +31,7 @@ struct Cli {
 
 #[derive(Subcommand, Debug)]
 enum Command {
-    /// Render a scene file (NFF; the format is recognised from the content).
+    /// Render a scene file (NFF or Wavefront OBJ, recognised from the content).
     Render {
         /// The scene file.
         scene: PathBuf,
@@ -74,6 +75,15 @@ struct Output {
     /// Show the image in a window as it renders (Esc or the close button ends).
     #[arg(long)]
     window: bool,
+    /// OBJ camera position, X,Y,Z (default: framing the bounds from the front).
+    #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
+    eye: Option<[f64; 3]>,
+    /// OBJ camera target, X,Y,Z (default: the centre of the bounds).
+    #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
+    target: Option<[f64; 3]>,
+    /// OBJ vertical field of view in degrees.
+    #[arg(long, default_value_t = 45.0)]
+    fov: f64,
     /// No progress and no statistics.
     #[arg(short, long)]
     quiet: bool,
@@ -95,6 +105,18 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
 
 /// Builds the scene into the context; returns the time spent building the BVH.
 type SceneBuilder = Box<dyn FnOnce(&mut Context) -> Result<std::time::Duration, String>>;
+
+fn parse_vec3(s: &str) -> Result<[f64; 3], String> {
+    let v: Vec<f64> = s
+        .split(',')
+        .map(|x| x.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("'{s}' is not X,Y,Z"))?;
+    match v[..] {
+        [x, y, z] if v.iter().all(|c| c.is_finite()) => Ok([x, y, z]),
+        _ => Err(format!("'{s}' is not X,Y,Z")),
+    }
+}
 
 fn fail(code: u8, msg: impl std::fmt::Display) -> ExitCode {
     eprintln!("srt: {msg}");
@@ -128,6 +150,14 @@ fn main() -> ExitCode {
                 .clone()
                 .unwrap_or_else(|| scene.with_extension("png"));
             let size = output.size;
+            let vec3 =
+                |v: [f64; 3]| srt_core::math::Vec3::new(v[0] as Real, v[1] as Real, v[2] as Real);
+            let obj = srt_io::ObjOptions {
+                size: size.unwrap_or((800, 600)),
+                eye: output.eye.map(vec3),
+                target: output.target.map(vec3),
+                fov: output.fov as Real,
+            };
             (
                 out,
                 output,
@@ -149,9 +179,19 @@ fn main() -> ExitCode {
                             Ok(bvh.elapsed())
                         }
                         Some(srt_io::Format::Obj) => {
-                            Err(format!("{name}: Wavefront OBJ is not supported yet"))
+                            let report = srt_io::load_obj(&scene, &text, obj, ctx)
+                                .map_err(|e| e.to_string())?;
+                            for w in &report.warnings {
+                                eprintln!("srt: {w}");
+                            }
+                            ctx.get_error(); // degenerate faces were reported as warnings
+                            let bvh = Instant::now();
+                            ctx.end_scene().map_err(|e| e.to_string())?;
+                            Ok(bvh.elapsed())
                         }
-                        None => Err(format!("{name}: not a scene file SRT knows (NFF)")),
+                        None => Err(format!(
+                            "{name}: not a scene file SRT knows (NFF or Wavefront OBJ)"
+                        )),
                     }
                 }),
             )

@@ -1,4 +1,4 @@
-//! SRT's scene loaders. Each drives a [`srt_api::SceneSink`], the same calls a user makes,
+//! SRT's scene loaders: NFF ([`load_nff`]) and Wavefront OBJ/MTL ([`load_obj`]). Each drives a [`srt_api::SceneSink`], the same calls a user makes,
 //! and reports problems with `file:line:column`, the offending line and what was expected;
 //! warnings are returned, never printed.
 //!
@@ -21,11 +21,13 @@
 
 mod error;
 mod nff;
+mod obj;
 mod tokens;
 mod triangulate;
 
 pub use error::{FileLoc, LoadError, Warning};
 pub use nff::{load_nff, LoadReport, NffOptions};
+pub use obj::{load_obj, ObjOptions};
 pub use triangulate::ear_clip;
 
 /// The scene formats SRT knows.

@@ -1,0 +1,639 @@
+//! Wavefront OBJ and MTL (SPEC.md §5), read by SRT's own parser.
+//!
+//! SRT does not use `tobj` here, although DESIGN.md names it: tobj reports errors without a
+//! line or column and does not expose smoothing groups, and both are required (errors at
+//! `file:line:column`; missing normals computed per smoothing group). The format is small.
+//!
+//! What is read:
+//! - `v`, `vt`, `vn`, and `f` with every index form (`i`, `i/j`, `i//k`, `i/j/k`), negative
+//!   (relative) indices, any number of vertices; `\` line continuations and CRLF;
+//! - `s` smoothing groups: faces without `vn` get normals averaged over the faces of their
+//!   group that share the vertex (flat for `s off`);
+//! - `mtllib` (paths relative to the OBJ file) and `usemtl`; `o`, `g` are accepted silently;
+//!   anything else gets one warning per kind.
+//! - Faces: triangles stay triangles; a flat, planar n-gon stays one SRT polygon; others are
+//!   triangulated by ear clipping, never by a fan (concave faces are common).
+//! - MTL: `Ka Kd Ks Ke Ns Ni d Tr illum map_Kd`; `Ns` is clamped to 128; `d` is the diffuse
+//!   alpha (`Tr = 1 - d`, and `d` wins when both appear); illum 3, 4, 5 reflect with the
+//!   luminance of Ks; 6 and 7 also refract with transmission 1 - luminance(Ks), 7 with Fresnel.
+//!   A missing MTL file, material or texture is a warning and a flat colour.
+//! - OBJ has no camera or lights: the default camera frames the bounding sphere from the front
+//!   and a little above (+z, +y), with a white directional light from the upper left behind
+//!   the camera and a scene ambient of 0.2; `eye`, `target` and `fov` override the camera.
+
+use crate::error::{FileLoc, LoadError, Warning};
+use crate::nff::LoadReport;
+use crate::triangulate::ear_clip;
+use srt_api::SceneSink;
+use srt_core::material::Material;
+use srt_core::math::{Real, Rgba, Vec2, Vec3, Vec4};
+use srt_core::shape::TriangleAttributes;
+use std::collections::{BTreeSet, HashMap};
+use std::path::Path;
+
+/// Options for OBJ files.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ObjOptions {
+    /// Image size (800×600 by default).
+    pub size: (u32, u32),
+    /// Camera position instead of the default framing.
+    pub eye: Option<Vec3>,
+    /// Point looked at instead of the bounds' centre.
+    pub target: Option<Vec3>,
+    /// Vertical field of view in degrees (45 by default).
+    pub fov: Real,
+}
+
+impl Default for ObjOptions {
+    fn default() -> Self {
+        Self {
+            size: (800, 600),
+            eye: None,
+            target: None,
+            fov: 45.0,
+        }
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Corner {
+    v: usize,
+    t: Option<usize>,
+    n: Option<usize>,
+}
+
+struct Face {
+    corners: Vec<Corner>,
+    material: usize,
+    smoothing: u32,
+}
+
+/// A logical line (continuations joined) with the number of its first physical line.
+struct Line<'a> {
+    number: usize,
+    text: std::borrow::Cow<'a, str>,
+}
+
+fn logical_lines(text: &str) -> Vec<Line<'_>> {
+    let mut out = Vec::new();
+    let mut pending: Option<(usize, String)> = None;
+    for (i, raw) in text.split('\n').enumerate() {
+        let raw = raw.strip_suffix('\r').unwrap_or(raw);
+        let (body, continued) = match raw.strip_suffix('\\') {
+            Some(b) => (b, true),
+            None => (raw, false),
+        };
+        match (&mut pending, continued) {
+            (Some((_, acc)), true) => {
+                acc.push(' ');
+                acc.push_str(body);
+            }
+            (Some(_), false) => {
+                let (n, mut acc) = pending.take().expect("some");
+                acc.push(' ');
+                acc.push_str(body);
+                out.push(Line {
+                    number: n,
+                    text: acc.into(),
+                });
+            }
+            (None, true) => pending = Some((i + 1, body.to_owned())),
+            (None, false) => out.push(Line {
+                number: i + 1,
+                text: raw.into(),
+            }),
+        }
+    }
+    if let Some((n, acc)) = pending {
+        out.push(Line {
+            number: n,
+            text: acc.into(),
+        });
+    }
+    out
+}
+
+/// Words of a line with their 1-based columns, up to a `#` comment.
+fn words(text: &str) -> Vec<(usize, &str)> {
+    let text = text.split('#').next().unwrap_or("");
+    let mut out = Vec::new();
+    let mut start = None;
+    for (i, ch) in text.char_indices() {
+        match (ch.is_whitespace(), start) {
+            (false, None) => start = Some(i),
+            (true, Some(s)) => {
+                out.push((text[..s].chars().count() + 1, &text[s..i]));
+                start = None;
+            }
+            _ => {}
+        }
+    }
+    if let Some(s) = start {
+        out.push((text[..s].chars().count() + 1, &text[s..]));
+    }
+    out
+}
+
+struct Ctx<'a> {
+    file: &'a str,
+}
+
+impl Ctx<'_> {
+    fn err(&self, line: &Line, column: usize, message: String) -> LoadError {
+        LoadError {
+            loc: FileLoc {
+                file: self.file.to_owned(),
+                line: line.number,
+                column,
+            },
+            message,
+            line_text: line.text.to_string(),
+        }
+    }
+    fn loc(&self, line: &Line, column: usize) -> FileLoc {
+        FileLoc {
+            file: self.file.to_owned(),
+            line: line.number,
+            column,
+        }
+    }
+}
+
+fn numbers(
+    c: &Ctx,
+    line: &Line,
+    w: &[(usize, &str)],
+    min: usize,
+    max: usize,
+    what: &str,
+) -> Result<Vec<Real>, LoadError> {
+    let args = &w[1..];
+    if args.len() < min {
+        let col = w.last().map_or(1, |(c, s)| c + s.chars().count());
+        return Err(c.err(
+            line,
+            col,
+            format!("expected {min} numbers for {what}, found {}", args.len()),
+        ));
+    }
+    args.iter()
+        .take(max)
+        .map(|&(col, s)| match s.parse::<f64>() {
+            Ok(v) if v.is_finite() => Ok(v as Real),
+            _ => Err(c.err(
+                line,
+                col,
+                format!("expected a number in {what}, found '{s}'"),
+            )),
+        })
+        .collect()
+}
+
+/// Resolves a 1-based or negative OBJ index against `count` elements.
+fn index(s: &str, count: usize) -> Option<usize> {
+    let i: i64 = s.parse().ok()?;
+    let n = count as i64;
+    let r = if i > 0 {
+        i - 1
+    } else if i < 0 {
+        n + i
+    } else {
+        return None;
+    };
+    (0..n).contains(&r).then_some(r as usize)
+}
+
+fn luminance(c: Rgba) -> Real {
+    0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z
+}
+
+/// A material being read: what `d`, `Tr` and `illum` said is applied when it ends.
+struct PendingMaterial {
+    name: String,
+    material: Material,
+    dissolve: Option<Real>,
+    transparency: Option<Real>,
+    illum: u32,
+}
+
+/// Parses an MTL file into named materials, with warnings.
+fn load_mtl(
+    file: &str,
+    text: &str,
+    materials: &mut Vec<(String, Material)>,
+    warnings: &mut Vec<Warning>,
+) -> Result<(), LoadError> {
+    let c = Ctx { file };
+    let mut unknown = BTreeSet::new();
+    let mut current: Option<PendingMaterial> = None;
+    let finish = |cur: Option<PendingMaterial>, out: &mut Vec<(String, Material)>| {
+        if let Some(PendingMaterial {
+            name,
+            material: mut m,
+            dissolve: d,
+            transparency: tr,
+            illum,
+        }) = cur
+        {
+            // d wins over Tr when both are given (tinyobjloader's rule).
+            let alpha = d.or(tr.map(|t| 1.0 - t)).unwrap_or(1.0);
+            m.diffuse.w = alpha.clamp(0.0, 1.0);
+            let ks = luminance(m.specular).clamp(0.0, 1.0);
+            match illum {
+                3..=5 => m.reflectivity = ks,
+                6 | 7 => {
+                    m.reflectivity = ks;
+                    m.transmission = 1.0 - ks;
+                    m.fresnel = illum == 7;
+                }
+                _ => {}
+            }
+            out.push((name, m));
+        }
+    };
+    for line in logical_lines(text) {
+        let w = words(&line.text);
+        let Some(&(col, key)) = w.first() else {
+            continue;
+        };
+        let colour = |w: &[(usize, &str)]| -> Result<Rgba, LoadError> {
+            let v = numbers(&c, &line, w, 1, 3, key)?;
+            let (r, g, b) = (v[0], *v.get(1).unwrap_or(&v[0]), *v.get(2).unwrap_or(&v[0]));
+            Ok(Rgba::new(r, g, b, 1.0))
+        };
+        if key == "newmtl" {
+            finish(current.take(), materials);
+            let name = w.get(1).map(|x| x.1).ok_or_else(|| {
+                c.err(&line, col, "expected a material name after 'newmtl'".into())
+            })?;
+            // An MTL material starts from OBJ's defaults: Kd 0.8 grey as GL's, ambient 0.2.
+            current = Some(PendingMaterial {
+                name: name.to_owned(),
+                material: Material::default(),
+                dissolve: None,
+                transparency: None,
+                illum: 2,
+            });
+            continue;
+        }
+        let Some(PendingMaterial {
+            material: m,
+            dissolve: d,
+            transparency: tr,
+            illum,
+            ..
+        }) = current.as_mut()
+        else {
+            return Err(c.err(&line, col, format!("'{key}' before any 'newmtl'")));
+        };
+        match key {
+            "Ka" => m.ambient = colour(&w)?,
+            "Kd" => m.diffuse = colour(&w)?.truncate().extend(m.diffuse.w),
+            "Ks" => m.specular = colour(&w)?,
+            "Ke" => m.emission = colour(&w)?,
+            "Ns" => m.shininess = numbers(&c, &line, &w, 1, 1, "Ns")?[0].clamp(0.0, 128.0),
+            "Ni" => {
+                let v = numbers(&c, &line, &w, 1, 1, "Ni")?[0];
+                m.refraction_index = if v > 0.0 { v } else { 1.0 };
+            }
+            "d" => {
+                let args: Vec<(usize, &str)> =
+                    w.iter().copied().filter(|x| x.1 != "-halo").collect();
+                *d = Some(numbers(&c, &line, &args, 1, 1, "d")?[0]);
+            }
+            "Tr" => *tr = Some(numbers(&c, &line, &w, 1, 1, "Tr")?[0]),
+            "illum" => {
+                let (col, s) = *w.get(1).ok_or_else(|| {
+                    c.err(
+                        &line,
+                        col,
+                        "expected an illumination model after 'illum'".into(),
+                    )
+                })?;
+                *illum = s.parse().map_err(|_| {
+                    c.err(
+                        &line,
+                        col,
+                        format!("expected a whole number after 'illum', found '{s}'"),
+                    )
+                })?;
+            }
+            "map_Kd" => {
+                if unknown.insert("map_Kd".to_owned()) {
+                    warnings.push(Warning {
+                        loc: c.loc(&line, col),
+                        message:
+                            "textures (map_Kd) are not supported yet; the flat Kd colour is used"
+                                .into(),
+                    });
+                }
+            }
+            other => {
+                if unknown.insert(other.to_owned()) {
+                    warnings.push(Warning {
+                        loc: c.loc(&line, col),
+                        message: format!(
+                            "MTL statement '{other}' is not used (and any more like it)"
+                        ),
+                    });
+                }
+            }
+        }
+    }
+    finish(current.take(), materials);
+    Ok(())
+}
+
+/// Loads OBJ `text` from `path` (for `mtllib` lookups and messages) into `sink`: size, lens,
+/// camera, a light, then the faces. The scene is left open for the caller to end.
+pub fn load_obj(
+    path: &Path,
+    text: &str,
+    options: ObjOptions,
+    sink: &mut dyn SceneSink,
+) -> Result<LoadReport, LoadError> {
+    let file = path.display().to_string();
+    let c = Ctx { file: &file };
+    let mut report = LoadReport {
+        size: options.size,
+        ..LoadReport::default()
+    };
+    let (mut positions, mut uvs, mut normals) =
+        (Vec::<Vec3>::new(), Vec::<Vec2>::new(), Vec::<Vec3>::new());
+    let mut faces: Vec<Face> = Vec::new();
+    let mut materials: Vec<(String, Material)> = vec![("(default)".into(), Material::default())];
+    let mut by_name: HashMap<String, usize> = HashMap::new();
+    let mut current_material = 0;
+    let mut smoothing = 0u32;
+    let mut unknown = BTreeSet::new();
+    let mut missing_materials = BTreeSet::new();
+    for line in logical_lines(text) {
+        let w = words(&line.text);
+        let Some(&(col, key)) = w.first() else {
+            continue;
+        };
+        match key {
+            "v" => {
+                let v = numbers(&c, &line, &w, 3, 3, "a vertex (v x y z)")?;
+                positions.push(Vec3::new(v[0], v[1], v[2]));
+            }
+            "vt" => {
+                let v = numbers(&c, &line, &w, 1, 2, "a texture coordinate (vt u v)")?;
+                uvs.push(Vec2::new(v[0], *v.get(1).unwrap_or(&0.0)));
+            }
+            "vn" => {
+                let v = numbers(&c, &line, &w, 3, 3, "a normal (vn x y z)")?;
+                normals.push(Vec3::new(v[0], v[1], v[2]));
+            }
+            "f" => {
+                if w.len() < 4 {
+                    let end = w.last().map_or(1, |(c, s)| c + s.chars().count());
+                    return Err(c.err(
+                        &line,
+                        end,
+                        format!("a face needs at least 3 vertices, found {}", w.len() - 1),
+                    ));
+                }
+                let mut corners = Vec::with_capacity(w.len() - 1);
+                for &(col, s) in &w[1..] {
+                    let mut parts = s.split('/');
+                    let bad = |what: &str| {
+                        c.err(
+                            &line,
+                            col,
+                            format!("expected {what} in the face vertex '{s}'"),
+                        )
+                    };
+                    let v =
+                        index(parts.next().unwrap_or(""), positions.len()).ok_or_else(|| {
+                            bad(&format!(
+                                "a vertex index from 1 to {} (or -1 to -{0})",
+                                positions.len()
+                            ))
+                        })?;
+                    let t = match parts.next() {
+                        None | Some("") => None,
+                        Some(x) => Some(index(x, uvs.len()).ok_or_else(|| {
+                            bad(&format!("a texture index from 1 to {}", uvs.len()))
+                        })?),
+                    };
+                    let n = match parts.next() {
+                        None | Some("") => None,
+                        Some(x) => Some(index(x, normals.len()).ok_or_else(|| {
+                            bad(&format!("a normal index from 1 to {}", normals.len()))
+                        })?),
+                    };
+                    if parts.next().is_some() {
+                        return Err(bad("at most three indices (v/t/n)"));
+                    }
+                    corners.push(Corner { v, t, n });
+                }
+                faces.push(Face {
+                    corners,
+                    material: current_material,
+                    smoothing,
+                });
+            }
+            "s" => {
+                smoothing = match w.get(1).map(|x| x.1) {
+                    Some("off") | Some("0") | None => 0,
+                    Some(x) => x.parse().map_err(|_| {
+                        c.err(
+                            &line,
+                            w[1].0,
+                            format!("expected a smoothing group number or 'off', found '{x}'"),
+                        )
+                    })?,
+                };
+            }
+            "mtllib" => {
+                for &(col, name) in &w[1..] {
+                    let mtl_path = path.parent().unwrap_or(Path::new(".")).join(name);
+                    match std::fs::read_to_string(&mtl_path) {
+                        Ok(mtl) => {
+                            let before = materials.len();
+                            load_mtl(
+                                &mtl_path.display().to_string(),
+                                &mtl,
+                                &mut materials,
+                                &mut report.warnings,
+                            )?;
+                            for (k, (name, _)) in materials.iter().enumerate().skip(before) {
+                                by_name.insert(name.clone(), k);
+                            }
+                        }
+                        Err(e) => report.warnings.push(Warning {
+                            loc: c.loc(&line, col),
+                            message: format!(
+                                "cannot read the material library {}: {e}; flat colours are used",
+                                mtl_path.display()
+                            ),
+                        }),
+                    }
+                }
+            }
+            "usemtl" => {
+                let name = w.get(1).map_or("", |x| x.1);
+                current_material = match by_name.get(name) {
+                    Some(&k) => k,
+                    None => {
+                        if missing_materials.insert(name.to_owned()) {
+                            report.warnings.push(Warning {
+                                loc: c.loc(&line, col),
+                                message: format!(
+                                    "material '{name}' is not defined; the default is used"
+                                ),
+                            });
+                        }
+                        0
+                    }
+                };
+            }
+            "o" | "g" => {}
+            other => {
+                if unknown.insert(other.to_owned()) {
+                    report.warnings.push(Warning {
+                        loc: c.loc(&line, col),
+                        message: format!(
+                            "unknown statement '{other}' skipped (and any more like it)"
+                        ),
+                    });
+                }
+            }
+        }
+    }
+
+    // Normals for faces without them: per smoothing group, area-weighted, shared by position.
+    let face_normal = |f: &Face| {
+        let mut n = Vec3::ZERO;
+        let k = f.corners.len();
+        for i in 0..k {
+            let (a, b) = (
+                positions[f.corners[i].v],
+                positions[f.corners[(i + 1) % k].v],
+            );
+            n += a.cross(b);
+        }
+        n
+    };
+    let mut smooth: HashMap<(u32, usize), Vec3> = HashMap::new();
+    for f in faces
+        .iter()
+        .filter(|f| f.smoothing != 0 && f.corners.iter().any(|c| c.n.is_none()))
+    {
+        let n = face_normal(f);
+        for corner in &f.corners {
+            *smooth.entry((f.smoothing, corner.v)).or_insert(Vec3::ZERO) += n;
+        }
+    }
+
+    // Lens, camera and light.
+    let bounds = srt_core::math::Aabb::from_points(positions.iter().copied());
+    let centre = if positions.is_empty() {
+        Vec3::ZERO
+    } else {
+        bounds.center()
+    };
+    let radius = if positions.is_empty() {
+        1.0
+    } else {
+        (bounds.extent().length() * 0.5).max(1e-6)
+    };
+    let api = |e: srt_api::ApiError| LoadError {
+        loc: FileLoc {
+            file: file.clone(),
+            line: 0,
+            column: 0,
+        },
+        message: format!("the scene was refused: {e}"),
+        line_text: String::new(),
+    };
+    let (w, h) = options.size;
+    sink.set_size(w, h).map_err(api)?;
+    let aspect = w as Real / h as Real;
+    let half_fov = (options.fov.to_radians() * 0.5)
+        .min((options.fov.to_radians() * 0.5).atan2(1.0 / aspect.min(1.0)));
+    let distance = radius / half_fov.sin() * 1.05;
+    let target = options.target.unwrap_or(centre);
+    let eye = options
+        .eye
+        .unwrap_or(centre + Vec3::new(0.0, 0.35, 1.0).normalize() * distance);
+    sink.perspective(
+        options.fov,
+        aspect,
+        (distance - radius).max(radius * 1e-3).min(distance * 0.5) * 0.1,
+    )
+    .map_err(api)?;
+    sink.look_at(eye, target, Vec3::Y).map_err(|_| {
+        c.err(
+            &Line {
+                number: 0,
+                text: "".into(),
+            },
+            0,
+            "the camera's eye equals its target".into(),
+        )
+    })?;
+    sink.clear_color(Rgba::new(0.08, 0.08, 0.1, 1.0))
+        .map_err(api)?;
+    sink.light_model_ambient(Rgba::new(0.2, 0.2, 0.2, 1.0))
+        .map_err(api)?;
+    sink.begin_scene().map_err(api)?;
+    sink.light_index(0).map_err(api)?;
+    sink.enable_light(0, true).map_err(api)?;
+    let to_light = (eye - target).normalize_or_zero() + Vec3::new(-0.5, 0.8, 0.0);
+    sink.light_position(Vec4::from((to_light.normalize_or_zero(), 0.0)))
+        .map_err(api)?;
+    report.lights = 1;
+
+    let mut current = usize::MAX;
+    let mut skipped = 0usize;
+    for f in &faces {
+        if f.material != current {
+            current = f.material;
+            sink.set_material(materials[current].1).map_err(api)?;
+        }
+        let corner_normal = |k: &Corner| -> Option<Vec3> {
+            k.n.map(|i| normals[i]).or_else(|| {
+                (f.smoothing != 0)
+                    .then(|| smooth[&(f.smoothing, k.v)])
+                    .filter(|n| *n != Vec3::ZERO)
+            })
+        };
+        let has_normals = f.corners.iter().all(|k| corner_normal(k).is_some());
+        let has_uvs = f.corners.iter().all(|k| k.t.is_some());
+        let pts: Vec<Vec3> = f.corners.iter().map(|k| positions[k.v]).collect();
+        let triangle = |sink: &mut dyn SceneSink, idx: [usize; 3]| {
+            let attributes = TriangleAttributes {
+                normals: has_normals
+                    .then(|| idx.map(|i| corner_normal(&f.corners[i]).expect("checked"))),
+                uvs: has_uvs.then(|| idx.map(|i| uvs[f.corners[i].t.expect("checked")])),
+            };
+            sink.create_triangle(idx.map(|i| pts[i]), attributes)
+                .is_ok()
+        };
+        let made = if pts.len() == 3 {
+            usize::from(triangle(sink, [0, 1, 2]))
+        } else if !has_normals && !has_uvs && sink.create_polygon(&pts).is_ok() {
+            1
+        } else {
+            ear_clip(&pts)
+                .into_iter()
+                .filter(|&t| triangle(sink, t))
+                .count()
+        };
+        skipped += usize::from(made == 0);
+        report.shapes += made;
+    }
+    if skipped > 0 {
+        report.warnings.push(Warning {
+            loc: FileLoc {
+                file: file.clone(),
+                line: 1,
+                column: 1,
+            },
+            message: format!("{skipped} degenerate faces skipped"),
+        });
+    }
+    Ok(report)
+}

@@ -128,6 +128,23 @@ int main(void)
     EXPECT(srtSaveImage("/nonexistent-dir/x.png"), SRT_INVALID_VALUE);
     EXPECT(srtSaveImage("image.unknown"), SRT_INVALID_VALUE);
 
+    /* Textures: bad arguments give errors and id 0; a good one gives an id to bind. */
+    expect(srtTexImage2D(2, 2, 77, SRT_UNSIGNED_BYTE, bytes), 0, "bad texture format", __LINE__);
+    expect(srtGetError(), SRT_INVALID_ENUM, "bad texture format", __LINE__);
+    expect(srtTexImage2D(0, 2, SRT_RGBA, SRT_FLOAT, px), 0, "zero texture size", __LINE__);
+    expect(srtGetError(), SRT_INVALID_VALUE, "zero texture size", __LINE__);
+    expect(srtTexImage2D(1, 1, SRT_RGBA, SRT_FLOAT, NULL), 0, "null texels", __LINE__);
+    expect(srtGetError(), SRT_INVALID_VALUE, "null texels", __LINE__);
+    EXPECT(srtTexWrap(5), SRT_INVALID_ENUM);
+    EXPECT(srtBindTexture(7), SRT_INVALID_VALUE);
+    EXPECT(srtBindTexture(-1), SRT_INVALID_VALUE);
+    i = srtTexImage2D(1, 1, SRT_RGBA, SRT_UNSIGNED_BYTE, bytes);
+    if (i <= 0) { fprintf(stderr, "srtTexImage2D failed\n"); failures++; }
+    EXPECT(srtBindTexture(i), SRT_NO_ERROR);
+    EXPECT(srtBindTexture(0), SRT_NO_ERROR);
+    expect(srtCheckerTexture(1, 1, 1, 0, 0, 0, 0), 0, "checker with no squares", __LINE__);
+    expect(srtGetError(), SRT_INVALID_VALUE, "checker with no squares", __LINE__);
+
     /* Any order of the frame calls is fine once a scene exists. */
     EXPECT(srtFlip(), SRT_NO_ERROR);
     EXPECT(srtPaintBuffer(), SRT_NO_ERROR);

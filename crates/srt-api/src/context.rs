@@ -6,6 +6,7 @@ use srt_core::math::{Mat4, Real, Rgba, Transform, Vec2, Vec3, Vec4};
 use srt_core::render::{self, RenderOutput, RenderSettings, Sampling};
 use srt_core::scene::{Scene, SceneParts};
 use srt_core::shape::{Cone, OrientedBox, Polygon, Shape, Sphere, Triangle, TriangleAttributes};
+use srt_core::texture::{Texture, Wrap};
 use std::sync::Arc;
 
 /// Lights a context has (GL's minimum is 8; scene files may have more).
@@ -78,6 +79,7 @@ pub struct Context {
     uv_given: bool,
     scene: Option<Arc<Scene>>,
     error: Option<ApiError>,
+    textures: Vec<Arc<Texture>>,
 }
 
 impl Default for Context {
@@ -129,6 +131,7 @@ impl Context {
             uv_given: false,
             scene: None,
             error: None,
+            textures: Vec::new(),
         })
     }
 
@@ -575,7 +578,8 @@ impl Context {
             && (0.0..=128.0).contains(&m.shininess)
             && m.reflectivity >= 0.0
             && m.transmission >= 0.0
-            && m.refraction_index > 0.0;
+            && m.refraction_index > 0.0
+            && m.texture.is_none_or(|t| (t as usize) < self.textures.len());
         self.edit_material(&scalars, valid, |cur| *cur = m)
     }
 
@@ -617,6 +621,38 @@ impl Context {
     /// Index of refraction (> 0).
     pub fn mat_refraction(&mut self, ior: Real) -> ApiResult {
         self.edit_material(&[ior], ior > 0.0, |m| m.refraction_index = ior)
+    }
+
+    /// Adds a texture; returns its id for [`Context::bind_texture`]. Textures outlive scenes.
+    pub fn create_texture(&mut self, texture: Texture) -> ApiResult<u32> {
+        let r = (|| {
+            self.textures.try_reserve(1)?;
+            let id = u32::try_from(self.textures.len()).map_err(|_| ApiError::OutOfMemory)?;
+            self.textures.push(Arc::new(texture));
+            Ok(id)
+        })();
+        self.check(r)
+    }
+
+    /// An image texture from RGBA texels, rows from `v = 0` (`glTexImage2D`); `InvalidValue` if
+    /// the size does not match or a value is not finite.
+    pub fn tex_image_2d(
+        &mut self,
+        width: u32,
+        height: u32,
+        texels: &[[f32; 4]],
+        wrap: Wrap,
+    ) -> ApiResult<u32> {
+        let r = Texture::image(width, height, texels.to_vec(), wrap).ok_or(ApiError::InvalidValue);
+        let t = self.check(r)?;
+        self.create_texture(t)
+    }
+
+    /// Makes texture `id` (or none) modulate the current material's ambient and diffuse
+    /// colours; `InvalidValue` for an id that was not made.
+    pub fn bind_texture(&mut self, id: Option<u32>) -> ApiResult {
+        let valid = id.is_none_or(|i| (i as usize) < self.textures.len());
+        self.edit_material(&[], valid, |m| m.texture = id)
     }
 
     /// Exact dielectric Fresnel on this material's reflection and transmission (off by default).
@@ -721,6 +757,7 @@ impl Context {
             parts.background = self.clear_color;
             parts.ambient = self.scene_ambient;
             parts.lighting = self.lighting;
+            parts.textures = self.textures.clone();
             let scene = Arc::new(Scene::new(parts));
             self.scene = Some(scene.clone());
             Ok(scene)

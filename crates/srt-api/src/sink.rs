@@ -6,6 +6,7 @@ use crate::{ApiResult, Context};
 use srt_core::material::Material;
 use srt_core::math::{Real, Rgba, Vec3, Vec4};
 use srt_core::shape::TriangleAttributes;
+use srt_core::texture::Texture;
 
 /// The part of [`Context`]'s API that scene loaders drive. Each method means what the
 /// `Context` method of the same name means.
@@ -36,6 +37,7 @@ pub trait SceneSink {
     ) -> ApiResult;
     fn create_triangle(&mut self, vertices: [Vec3; 3], attributes: TriangleAttributes)
         -> ApiResult;
+    fn create_texture(&mut self, texture: Texture) -> ApiResult<u32>;
     fn end_scene(&mut self) -> ApiResult;
 }
 
@@ -103,6 +105,9 @@ impl SceneSink for Context {
         attributes: TriangleAttributes,
     ) -> ApiResult {
         Context::create_triangle(self, vertices, attributes)
+    }
+    fn create_texture(&mut self, texture: Texture) -> ApiResult<u32> {
+        Context::create_texture(self, texture)
     }
     fn end_scene(&mut self) -> ApiResult {
         Context::end_scene(self).map(|_| ())

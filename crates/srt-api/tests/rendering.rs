@@ -338,3 +338,50 @@ fn ellipsoid_under_nonuniform_modelview() {
     let n = Vec3::new(x, y / 4.0, z).normalize();
     assert!((c.x - n.x).abs() < 1e-6, "{c:?} vs {n:?}");
 }
+
+#[test]
+fn a_texture_modulates_ambient_and_diffuse() {
+    // A checker (white / 0.5 grey, 4 squares per unit) on a floor lit straight from above: the
+    // lit colour is (ka·a_cs + kd·l_d·n·l) × texel, square by square.
+    use srt_core::texture::Texture;
+    let mut ctx = Context::default();
+    ctx.light_model_ambient(rgba(0.2, 0.2, 0.2, 1.0)).unwrap();
+    ctx.begin_scene().unwrap();
+    ctx.light_position(Vec4::new(0.0, 1.0, 0.0, 0.0)).unwrap();
+    let checker =
+        Texture::checker(rgba(1.0, 1.0, 1.0, 1.0), rgba(0.5, 0.5, 0.5, 1.0), 4.0).unwrap();
+    let id = ctx.create_texture(checker).unwrap();
+    assert_eq!(
+        ctx.bind_texture(Some(id + 1)),
+        Err(srt_api::ApiError::InvalidValue)
+    );
+    ctx.bind_texture(Some(id)).unwrap();
+    floor(&mut ctx, 10.0);
+    let scene = ctx.end_scene().unwrap();
+    let base = 0.2 * 0.2 + 0.8;
+    // The floor's uv is its plane coordinates from its first vertex: find a point in each kind
+    // of square by probing along x.
+    let eye = Vec3::new(0.0, 3.0, 0.0);
+    let values: Vec<Real> = (0..16)
+        .map(|k| {
+            trace(
+                &scene,
+                1,
+                eye,
+                Vec3::new(0.03 + k as Real * 0.125, 0.0, 0.06),
+            )
+            .x
+        })
+        .collect();
+    assert!(values.iter().any(|v| (v - base).abs() < TOL), "{values:?}");
+    assert!(
+        values.iter().any(|v| (v - base * 0.5).abs() < TOL),
+        "{values:?}"
+    );
+    assert!(
+        values
+            .iter()
+            .all(|v| (v - base).abs() < TOL || (v - base * 0.5).abs() < TOL),
+        "{values:?}"
+    );
+}

@@ -94,6 +94,16 @@ extern "C" {
  */
 #define SRT_FLOAT 5126
 
+/*
+ `srtTexWrap`: textures tile (the default).
+ */
+#define SRT_REPEAT 10497
+
+/*
+ `srtTexWrap`: the edge texels extend.
+ */
+#define SRT_CLAMP 33071
+
 #if !defined(SRT_SINGLE)
 /*
  The scalar type of every coordinate and colour: `double`, or `float` when the library is
@@ -499,6 +509,35 @@ void srtTexCoord2(srtReal s, srtReal t);
  Ends the primitive and creates its shapes.
  */
 void srtEnd(void);
+
+/*
+ How the next `srtTexImage2D` textures wrap: `SRT_REPEAT` (the default) or `SRT_CLAMP`.
+ */
+void srtTexWrap(int mode);
+
+/*
+ Makes an image texture from `width`×`height` texels, rows from the bottom (t = 0) up, as
+ `glTexImage2D`: `format` `SRT_RGBA` or `SRT_RGB`, `type` `SRT_UNSIGNED_BYTE` (0..255) or
+ `SRT_FLOAT`. Returns its id (1 or more) for `srtBindTexture`, or 0 on error
+ (`SRT_INVALID_ENUM` for a bad format or type, `SRT_INVALID_VALUE` for a null pointer or a
+ size ≤ 0, or a NaN).
+
+ # Safety
+ `pixels` is null or holds `width * height * channels` values of the given type.
+ */
+int srtTexImage2D(int width, int height, int format, int kind, const void *pixels);
+
+/*
+ Makes a checker texture of two colours with `squares` squares per unit of texture
+ coordinate; returns its id, or 0 on error.
+ */
+int srtCheckerTexture(srtReal r0, srtReal g0, srtReal b0, srtReal r1, srtReal g1, srtReal b1, srtReal squares);
+
+/*
+ Makes texture `id` modulate the current material's ambient and diffuse colours (GL's
+ MODULATE); 0 unbinds. `SRT_INVALID_VALUE` for an id not made.
+ */
+void srtBindTexture(int id);
 
 #ifdef __cplusplus
 }

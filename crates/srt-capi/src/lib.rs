@@ -25,6 +25,7 @@ use srt_core::image::{quantize, Image, PngOptions};
 use srt_core::math::{Real, Rgba, Vec3, Vec4};
 use srt_core::render::RenderSettings;
 use srt_core::scene::Scene;
+use srt_core::texture::{Texture, Wrap};
 use std::cell::RefCell;
 use std::ffi::{c_char, c_int, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -87,9 +88,16 @@ pub const SRT_UNSIGNED_BYTE: c_int = 0x1401;
 /// `srtReadPixels` type: one `float` per channel, 0 to 1.
 pub const SRT_FLOAT: c_int = 0x1406;
 
+/// `srtTexWrap`: textures tile (the default).
+pub const SRT_REPEAT: c_int = 0x2901;
+/// `srtTexWrap`: the edge texels extend.
+pub const SRT_CLAMP: c_int = 0x812F;
+
 /// The global state behind the C calls.
 struct State {
     ctx: Option<Context>,
+    /// How `srtTexImage2D` wraps the textures it makes.
+    wrap: Wrap,
     /// The framebuffer (what `srtPaintBuffer` shows and `srtSaveImage` writes).
     framebuffer: Option<Image>,
     /// The scene and settings last rendered into the framebuffer.
@@ -100,6 +108,7 @@ struct State {
 
 static STATE: Mutex<State> = Mutex::new(State {
     ctx: None,
+    wrap: Wrap::Repeat,
     framebuffer: None,
     drawn: None,
     orphan_error: None,
@@ -944,4 +953,124 @@ pub extern "C" fn srtTexCoord2(s: srtReal, t: srtReal) {
 #[no_mangle]
 pub extern "C" fn srtEnd() {
     with_context(Context::end);
+}
+
+// ----- textures -------------------------------------------------------------------------------
+
+/// How the next `srtTexImage2D` textures wrap: `SRT_REPEAT` (the default) or `SRT_CLAMP`.
+#[no_mangle]
+pub extern "C" fn srtTexWrap(mode: c_int) {
+    with_state(|s| match mode {
+        SRT_REPEAT => s.wrap = Wrap::Repeat,
+        SRT_CLAMP => s.wrap = Wrap::Clamp,
+        _ => s.record(ApiError::InvalidEnum),
+    })
+}
+
+/// Makes an image texture from `width`×`height` texels, rows from the bottom (t = 0) up, as
+/// `glTexImage2D`: `format` `SRT_RGBA` or `SRT_RGB`, `type` `SRT_UNSIGNED_BYTE` (0..255) or
+/// `SRT_FLOAT`. Returns its id (1 or more) for `srtBindTexture`, or 0 on error
+/// (`SRT_INVALID_ENUM` for a bad format or type, `SRT_INVALID_VALUE` for a null pointer or a
+/// size ≤ 0, or a NaN).
+///
+/// # Safety
+/// `pixels` is null or holds `width * height * channels` values of the given type.
+#[no_mangle]
+pub unsafe extern "C" fn srtTexImage2D(
+    width: c_int,
+    height: c_int,
+    format: c_int,
+    kind: c_int,
+    pixels: *const c_void,
+) -> c_int {
+    let channels = match format {
+        SRT_RGBA => 4,
+        SRT_RGB => 3,
+        _ => 0,
+    };
+    let read = if channels == 0 || (kind != SRT_UNSIGNED_BYTE && kind != SRT_FLOAT) {
+        Err(ApiError::InvalidEnum)
+    } else if pixels.is_null()
+        || width <= 0
+        || height <= 0
+        || (width as u64 * height as u64) > 1 << 28
+    {
+        Err(ApiError::InvalidValue)
+    } else {
+        let count = width as usize * height as usize * channels;
+        let values: Vec<f32> = if kind == SRT_UNSIGNED_BYTE {
+            // SAFETY: the caller promises `count` bytes.
+            unsafe { std::slice::from_raw_parts(pixels as *const u8, count) }
+                .iter()
+                .map(|&b| b as f32 / 255.0)
+                .collect()
+        } else {
+            // SAFETY: the caller promises `count` floats.
+            unsafe { std::slice::from_raw_parts(pixels as *const f32, count) }.to_vec()
+        };
+        Ok(values
+            .chunks_exact(channels)
+            .map(|c| [c[0], c[1], c[2], if channels == 4 { c[3] } else { 1.0 }])
+            .collect::<Vec<[f32; 4]>>())
+    };
+    with_state(|s| {
+        let wrap = s.wrap;
+        let Some(ctx) = s.ctx.as_mut() else {
+            s.record(ApiError::InvalidOperation);
+            return 0;
+        };
+        match read.and_then(|texels| ctx.tex_image_2d(width as u32, height as u32, &texels, wrap)) {
+            Ok(id) => id as c_int + 1,
+            Err(e) => {
+                ctx.record_error(e);
+                0
+            }
+        }
+    })
+}
+
+/// Makes a checker texture of two colours with `squares` squares per unit of texture
+/// coordinate; returns its id, or 0 on error.
+#[no_mangle]
+pub extern "C" fn srtCheckerTexture(
+    r0: srtReal,
+    g0: srtReal,
+    b0: srtReal,
+    r1: srtReal,
+    g1: srtReal,
+    b1: srtReal,
+    squares: srtReal,
+) -> c_int {
+    let t = Texture::checker(
+        rgba(r0, g0, b0, 1.0),
+        rgba(r1, g1, b1, 1.0),
+        squares as Real,
+    );
+    with_state(|s| {
+        let Some(ctx) = s.ctx.as_mut() else {
+            s.record(ApiError::InvalidOperation);
+            return 0;
+        };
+        match t
+            .ok_or(ApiError::InvalidValue)
+            .and_then(|t| ctx.create_texture(t))
+        {
+            Ok(id) => id as c_int + 1,
+            Err(e) => {
+                ctx.record_error(e);
+                0
+            }
+        }
+    })
+}
+
+/// Makes texture `id` modulate the current material's ambient and diffuse colours (GL's
+/// MODULATE); 0 unbinds. `SRT_INVALID_VALUE` for an id not made.
+#[no_mangle]
+pub extern "C" fn srtBindTexture(id: c_int) {
+    with_context(|c| match id {
+        0 => c.bind_texture(None),
+        i if i > 0 => c.bind_texture(Some(i as u32 - 1)),
+        _ => Err(ApiError::InvalidValue),
+    });
 }

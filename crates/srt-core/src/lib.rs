@@ -34,3 +34,4 @@ pub mod math;
 pub mod render;
 pub mod scene;
 pub mod shape;
+pub mod texture;

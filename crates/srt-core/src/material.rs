@@ -32,6 +32,9 @@ pub struct Material {
     /// Split the transmitted share by exact dielectric Fresnel (off by default, as in NFF and
     /// MTL illum 6).
     pub fresnel: bool,
+    /// The texture that modulates the ambient and diffuse colours: an index into the scene's
+    /// textures.
+    pub texture: Option<u32>,
 }
 
 impl Default for Material {
@@ -46,6 +49,7 @@ impl Default for Material {
             transmission: 0.0,
             refraction_index: 1.0,
             fresnel: false,
+            texture: None,
         }
     }
 }

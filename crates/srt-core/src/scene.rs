@@ -20,6 +20,7 @@ use crate::light::Light;
 use crate::material::Material;
 use crate::math::{Aabb, Ray, Real, Rgba};
 use crate::shape::Shape;
+use crate::texture::Texture;
 
 /// Everything a scene is made of, before the BVH is built.
 #[derive(Clone, Debug, PartialEq)]
@@ -40,6 +41,8 @@ pub struct SceneParts {
     pub ambient: Rgba,
     /// Whether lighting is on; off, a hit shows its material's diffuse colour.
     pub lighting: bool,
+    /// The textures materials refer to.
+    pub textures: Vec<std::sync::Arc<Texture>>,
 }
 
 impl Default for SceneParts {
@@ -53,6 +56,7 @@ impl Default for SceneParts {
             background: Rgba::new(0.0, 0.0, 0.0, 0.0),
             ambient: Rgba::new(0.0, 0.0, 0.0, 1.0),
             lighting: true,
+            textures: Vec::new(),
         }
     }
 }
@@ -108,6 +112,19 @@ impl Scene {
     #[inline]
     pub fn material(&self, id: u32) -> &Material {
         &self.parts.materials[self.parts.shape_materials[id as usize] as usize]
+    }
+
+    /// The material of shape `id` with its texture applied at `uv` (GL's MODULATE of the
+    /// ambient and diffuse colours, alpha included).
+    #[inline]
+    pub fn material_at(&self, id: u32, uv: crate::math::Vec2) -> Material {
+        let mut m = *self.material(id);
+        if let Some(t) = m.texture.and_then(|t| self.parts.textures.get(t as usize)) {
+            let c = t.sample(uv);
+            m.diffuse *= c;
+            m.ambient = (m.ambient.truncate() * c.truncate()).extend(m.ambient.w);
+        }
+        m
     }
 
     /// The camera.

@@ -13,7 +13,9 @@
 //!   anything else gets one warning per kind.
 //! - Faces: triangles stay triangles; a flat, planar n-gon stays one SRT polygon; others are
 //!   triangulated by ear clipping, never by a fan (concave faces are common).
-//! - MTL: `Ka Kd Ks Ke Ns Ni d Tr illum map_Kd`; `Ns` is clamped to 128; `d` is the diffuse
+//! - MTL: `Ka Kd Ks Ke Ns Ni d Tr illum map_Kd` (PNG or JPEG, relative to the MTL file;
+//!   `-clamp on` clamps, otherwise it repeats; other options are ignored); `Ns` is clamped to
+//!   128; `d` is the diffuse
 //!   alpha (`Tr = 1 - d`, and `d` wins when both appear); illum 3, 4, 5 reflect with the
 //!   luminance of Ks; 6 and 7 also refract with transmission 1 - luminance(Ks), 7 with Fresnel.
 //!   A missing MTL file, material or texture is a warning and a flat colour.
@@ -28,6 +30,7 @@ use srt_api::SceneSink;
 use srt_core::material::Material;
 use srt_core::math::{Real, Rgba, Vec2, Vec3, Vec4};
 use srt_core::shape::TriangleAttributes;
+use srt_core::texture::{Texture, Wrap};
 use std::collections::{BTreeSet, HashMap};
 use std::path::Path;
 
@@ -207,10 +210,30 @@ fn luminance(c: Rgba) -> Real {
     0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z
 }
 
+/// A material from an MTL file, with its texture (made in the sink when first used).
+type NamedMaterial = (String, Material, Option<Texture>);
+
+/// Reads an image file as a texture (PNG or JPEG), rows flipped so that v = 0 is the bottom.
+fn load_texture(path: &Path, wrap: Wrap) -> Result<Texture, String> {
+    let img = image::open(path)
+        .map_err(|e| format!("cannot read the texture {}: {e}", path.display()))?
+        .to_rgba32f();
+    let (w, h) = img.dimensions();
+    let mut texels = Vec::with_capacity(w as usize * h as usize);
+    for y in (0..h).rev() {
+        for x in 0..w {
+            texels.push(img.get_pixel(x, y).0);
+        }
+    }
+    Texture::image(w, h, texels, wrap)
+        .ok_or_else(|| format!("the texture {} is empty", path.display()))
+}
+
 /// A material being read: what `d`, `Tr` and `illum` said is applied when it ends.
 struct PendingMaterial {
     name: String,
     material: Material,
+    texture: Option<Texture>,
     dissolve: Option<Real>,
     transparency: Option<Real>,
     illum: u32,
@@ -220,16 +243,17 @@ struct PendingMaterial {
 fn load_mtl(
     file: &str,
     text: &str,
-    materials: &mut Vec<(String, Material)>,
+    materials: &mut Vec<NamedMaterial>,
     warnings: &mut Vec<Warning>,
 ) -> Result<(), LoadError> {
     let c = Ctx { file };
     let mut unknown = BTreeSet::new();
     let mut current: Option<PendingMaterial> = None;
-    let finish = |cur: Option<PendingMaterial>, out: &mut Vec<(String, Material)>| {
+    let finish = |cur: Option<PendingMaterial>, out: &mut Vec<NamedMaterial>| {
         if let Some(PendingMaterial {
             name,
             material: mut m,
+            texture,
             dissolve: d,
             transparency: tr,
             illum,
@@ -248,7 +272,7 @@ fn load_mtl(
                 }
                 _ => {}
             }
-            out.push((name, m));
+            out.push((name, m, texture));
         }
     };
     for line in logical_lines(text) {
@@ -270,6 +294,7 @@ fn load_mtl(
             current = Some(PendingMaterial {
                 name: name.to_owned(),
                 material: Material::default(),
+                texture: None,
                 dissolve: None,
                 transparency: None,
                 illum: 2,
@@ -278,6 +303,7 @@ fn load_mtl(
         }
         let Some(PendingMaterial {
             material: m,
+            texture,
             dissolve: d,
             transparency: tr,
             illum,
@@ -319,13 +345,21 @@ fn load_mtl(
                 })?;
             }
             "map_Kd" => {
-                if unknown.insert("map_Kd".to_owned()) {
-                    warnings.push(Warning {
-                        loc: c.loc(&line, col),
-                        message:
-                            "textures (map_Kd) are not supported yet; the flat Kd colour is used"
-                                .into(),
-                    });
+                // Options (-s, -o, -clamp …) are not read: the file is the last word.
+                let Some(&(tcol, name)) = w.last().filter(|x| x.0 != col) else {
+                    return Err(c.err(&line, col, "expected a texture file after 'map_Kd'".into()));
+                };
+                let clamp = w.windows(2).any(|p| p[0].1 == "-clamp" && p[1].1 == "on");
+                let tex_path = Path::new(file)
+                    .parent()
+                    .unwrap_or(Path::new("."))
+                    .join(name);
+                match load_texture(&tex_path, if clamp { Wrap::Clamp } else { Wrap::Repeat }) {
+                    Ok(t) => *texture = Some(t),
+                    Err(e) => warnings.push(Warning {
+                        loc: c.loc(&line, tcol),
+                        message: format!("{e}; the flat Kd colour is used"),
+                    }),
                 }
             }
             other => {
@@ -361,7 +395,7 @@ pub fn load_obj(
     let (mut positions, mut uvs, mut normals) =
         (Vec::<Vec3>::new(), Vec::<Vec2>::new(), Vec::<Vec3>::new());
     let mut faces: Vec<Face> = Vec::new();
-    let mut materials: Vec<(String, Material)> = vec![("(default)".into(), Material::default())];
+    let mut materials: Vec<NamedMaterial> = vec![("(default)".into(), Material::default(), None)];
     let mut by_name: HashMap<String, usize> = HashMap::new();
     let mut current_material = 0;
     let mut smoothing = 0u32;
@@ -458,7 +492,7 @@ pub fn load_obj(
                                 &mut materials,
                                 &mut report.warnings,
                             )?;
-                            for (k, (name, _)) in materials.iter().enumerate().skip(before) {
+                            for (k, (name, _, _)) in materials.iter().enumerate().skip(before) {
                                 by_name.insert(name.clone(), k);
                             }
                         }
@@ -587,11 +621,17 @@ pub fn load_obj(
     report.lights = 1;
 
     let mut current = usize::MAX;
+    let mut texture_ids: HashMap<usize, u32> = HashMap::new();
     let mut skipped = 0usize;
     for f in &faces {
         if f.material != current {
             current = f.material;
-            sink.set_material(materials[current].1).map_err(api)?;
+            let mut m = materials[current].1;
+            if let Some(t) = materials[current].2.take() {
+                texture_ids.insert(current, sink.create_texture(t).map_err(api)?);
+            }
+            m.texture = texture_ids.get(&current).copied();
+            sink.set_material(m).map_err(api)?;
         }
         let corner_normal = |k: &Corner| -> Option<Vec3> {
             k.n.map(|i| normals[i]).or_else(|| {

@@ -103,8 +103,74 @@ fn faces_indices_materials_and_smoothing() {
     assert!(
         messages
             .iter()
-            .any(|m| m.contains("shapes.mtl:9:1: warning: textures (map_Kd)")),
+            .any(|m| m.contains("shapes.mtl:9:8: warning: cannot read the texture")),
         "{messages:?}"
+    );
+    assert!(
+        !calls.iter().any(|c| matches!(c, Call::Texture(_))),
+        "no texture is made for a material not used"
+    );
+}
+
+#[test]
+fn map_kd_textures_the_material_and_modulates_the_diffuse_colour() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("obj-texture");
+    std::fs::create_dir_all(&dir).unwrap();
+    for f in ["shapes.mtl", "checker2.png"] {
+        std::fs::copy(data(f), dir.join(f)).unwrap();
+    }
+    // A square facing +z with uv over [0,1]²; the camera looks straight at it.
+    let obj = "mtllib shapes.mtl\nv -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nusemtl textured\nf 1/1 2/2 3/3 4/4\n";
+    let path = dir.join("square.obj");
+    let mut rec = Recorder::default();
+    srt_io::load_obj(&path, obj, Default::default(), &mut rec).unwrap();
+    let textures = rec
+        .0
+        .iter()
+        .filter(|c| matches!(c, Call::Texture(_)))
+        .count();
+    assert_eq!(textures, 1);
+    let m = rec
+        .0
+        .iter()
+        .find_map(|c| {
+            if let Call::Material(m) = c {
+                Some(*m)
+            } else {
+                None
+            }
+        })
+        .unwrap();
+    assert_eq!(m.texture, Some(0));
+    // Rendered with lighting off, the texel colours come through: v = 0 is the image's bottom
+    // row (white, blue), v = 1 its top row (red, white).
+    let mut ctx = Context::default();
+    let options = srt_io::ObjOptions {
+        size: (64, 64),
+        eye: Some(Vec3::new(0.0, 0.0, 5.0)),
+        target: Some(Vec3::ZERO),
+        fov: 30.0,
+    };
+    srt_io::load_obj(&path, obj, options, &mut ctx).unwrap();
+    ctx.lighting_enabled(false).unwrap();
+    ctx.end_scene().unwrap();
+    let img = ctx.render().unwrap().image;
+    let near = |p: [f32; 4], c: [f32; 3]| (0..3).all(|i| (p[i] - c[i]).abs() < 0.06);
+    // Square edges at ±1 are at pixels 32 ± 32·(1/5)/tan(15°) ≈ 32 ± 23.9: texel centres at ±12.
+    assert!(
+        near(img.pixel(20, 20), [1.0, 0.0, 0.0]),
+        "top left: {:?}",
+        img.pixel(20, 20)
+    );
+    assert!(
+        near(img.pixel(44, 44), [0.0, 0.0, 1.0]),
+        "bottom right: {:?}",
+        img.pixel(44, 44)
+    );
+    assert!(
+        near(img.pixel(44, 20), [1.0, 1.0, 1.0]),
+        "top right: {:?}",
+        img.pixel(44, 20)
     );
 }
 

@@ -81,8 +81,9 @@ impl<'a> Tracer<'a> {
 
     fn shade(&mut self, ray: &Ray, id: u32, t: Real, depth: u32, weight: Real) -> Rgba {
         let scene = self.scene;
-        let m = scene.material(id);
         let sp = scene.shapes()[id as usize].surface(ray, t);
+        let textured = scene.material_at(id, sp.uv);
+        let m = &textured;
         let d = ray.dir.normalize();
         // Face the normals toward the incoming ray; remember whether we were inside.
         let entering = sp.normal.dot(d) < 0.0;

@@ -27,6 +27,7 @@ pub enum Call {
     Polygon(Vec<Vec3>),
     Cone(Vec3, Real, Vec3, Real),
     Triangle([Vec3; 3], bool),
+    Texture(srt_core::texture::Texture),
     End,
 }
 
@@ -105,6 +106,15 @@ impl SceneSink for Recorder {
     fn create_triangle(&mut self, v: [Vec3; 3], a: TriangleAttributes) -> ApiResult {
         self.0.push(Call::Triangle(v, a.normals.is_some()));
         Ok(())
+    }
+    fn create_texture(&mut self, t: srt_core::texture::Texture) -> ApiResult<u32> {
+        self.0.push(Call::Texture(t));
+        Ok(self
+            .0
+            .iter()
+            .filter(|c| matches!(c, Call::Texture(_)))
+            .count() as u32
+            - 1)
     }
     fn end_scene(&mut self) -> ApiResult {
         self.0.push(Call::End);

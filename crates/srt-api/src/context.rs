@@ -3,7 +3,7 @@ use srt_core::camera::{Camera, Lens};
 use srt_core::light::Light;
 use srt_core::material::Material;
 use srt_core::math::{Mat4, Real, Rgba, Transform, Vec2, Vec3, Vec4};
-use srt_core::render::{self, RenderOutput, RenderSettings, Sampling};
+use srt_core::render::{self, Aov, RenderOutput, RenderSettings, Sampling};
 use srt_core::scene::{Scene, SceneParts};
 use srt_core::shape::{Cone, OrientedBox, Polygon, Shape, Sphere, Triangle, TriangleAttributes};
 use srt_core::texture::{Texture, Wrap};
@@ -80,6 +80,7 @@ pub struct Context {
     scene: Option<Arc<Scene>>,
     error: Option<ApiError>,
     textures: Vec<Arc<Texture>>,
+    aov: Option<Aov>,
 }
 
 impl Default for Context {
@@ -132,6 +133,7 @@ impl Context {
             scene: None,
             error: None,
             textures: Vec::new(),
+            aov: None,
         })
     }
 
@@ -701,6 +703,12 @@ impl Context {
         self.set_state(n <= 1024, |c| c.threads = n)
     }
 
+    /// Renders a debug channel (depth, normal, shape id) of the centre rays instead of the
+    /// colour, or the colour again with `None`.
+    pub fn aov(&mut self, aov: Option<Aov>) -> ApiResult {
+        self.set_state(true, |c| c.aov = aov)
+    }
+
     /// The render settings that the state describes.
     pub fn render_settings(&self) -> RenderSettings {
         let n = self.super_sampling_n;
@@ -718,6 +726,7 @@ impl Context {
             sampling,
             max_depth: self.max_depth,
             threads: self.threads,
+            aov: self.aov,
             ..RenderSettings::default()
         }
     }

@@ -385,3 +385,35 @@ fn a_texture_modulates_ambient_and_diffuse() {
         "{values:?}"
     );
 }
+
+#[test]
+fn aov_channels_give_depth_normal_and_id() {
+    use srt_core::render::Aov;
+    let mut ctx = Context::with_size(33, 33).unwrap();
+    ctx.begin_scene().unwrap();
+    ctx.matrix_mode(MatrixMode::Projection).unwrap();
+    ctx.translate(0.0, 0.0, 5.0).unwrap();
+    ctx.matrix_mode(MatrixMode::ModelView).unwrap();
+    ctx.create_sphere(Vec3::new(3.0, 3.0, -20.0), 0.5).unwrap();
+    ctx.create_sphere(Vec3::ZERO, 1.0).unwrap();
+    ctx.end_scene().unwrap();
+    let at_centre = |ctx: &mut Context, aov| {
+        ctx.aov(Some(aov)).unwrap();
+        let img = ctx.render().unwrap().image;
+        (img.pixel(16, 16), img.pixel(0, 0))
+    };
+    let (depth, none) = at_centre(&mut ctx, Aov::Depth);
+    assert!(
+        (depth[0] - 4.0).abs() < 1e-5,
+        "the front of the unit sphere is 4 in front of the camera: {depth:?}"
+    );
+    assert!(none[0].is_infinite());
+    let (normal, _) = at_centre(&mut ctx, Aov::Normal);
+    assert!((normal[2] - 1.0).abs() < 1e-5, "{normal:?}");
+    let (id, none) = at_centre(&mut ctx, Aov::Id);
+    assert_eq!(
+        (id[0], none[0]),
+        (2.0, 0.0),
+        "the second shape, and nothing"
+    );
+}

@@ -9,7 +9,7 @@ use srt::window::Window;
 use srt_api::{Context, SuperSamplingMode};
 use srt_core::image::PngOptions;
 use srt_core::math::Real;
-use srt_core::render::{RenderOutput, Tile};
+use srt_core::render::{display_aov, Aov, RenderOutput, Tile};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -72,6 +72,10 @@ struct Output {
     /// Write RGBA (the clear colour's alpha where nothing is hit).
     #[arg(long)]
     alpha: bool,
+    /// Write a debug channel instead of the colour: depth, normal or id (raw values in a .pfm,
+    /// display colours in a .png).
+    #[arg(long, value_parser = ["depth", "normal", "id"])]
+    aov: Option<String>,
     /// Show the image in a window as it renders (Esc or the close button ends).
     #[arg(long)]
     window: bool,
@@ -225,7 +229,14 @@ fn main() -> ExitCode {
         alpha: opts.alpha,
         srgb: opts.srgb,
     };
-    if let Err(e) = rendered.image.save(&out, options) {
+    let raw = out
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("pfm"));
+    let image = match ctx.render_settings().aov {
+        Some(aov) if !raw => display_aov(&rendered.image, aov),
+        _ => rendered.image.clone(),
+    };
+    if let Err(e) = image.save(&out, options) {
         return fail(EXIT_RENDER, format!("cannot write {}: {e}", out.display()));
     }
     if !opts.quiet {
@@ -274,6 +285,13 @@ fn apply_options(ctx: &mut Context, o: &Output) -> Result<(), String> {
                 .map_err(|e| e.to_string())?;
         }
     }
+    let aov = match o.aov.as_deref() {
+        Some("depth") => Some(Aov::Depth),
+        Some("normal") => Some(Aov::Normal),
+        Some("id") => Some(Aov::Id),
+        _ => None,
+    };
+    ctx.aov(aov).map_err(|e| format!("--aov: {e}"))?;
     Ok(())
 }
 

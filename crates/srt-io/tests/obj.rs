@@ -1,3 +1,4 @@
+#![allow(clippy::unnecessary_cast)] // `Real` is f32 or f64
 //! The OBJ/MTL loader, tested by the calls it makes (a recording sink), its errors, and a
 //! real mesh when ../shared/data/meshes is there.
 

@@ -40,6 +40,54 @@ pub struct RenderSettings {
     pub threads: usize,
     /// Tile edge in pixels.
     pub tile_size: u32,
+    /// Render a debug channel of the centre rays instead of the colour.
+    pub aov: Option<Aov>,
+}
+
+/// A debug channel ("arbitrary output variable") of the primary rays through pixel centres,
+/// written as raw values (for PFM); [`display_aov`] maps it to something a PNG can show.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Aov {
+    /// Depth of the first hit in front of the camera (eye-space -z: the distance from the
+    /// camera's position along its viewing direction), in all three channels; infinity for none.
+    Depth,
+    /// The shading normal at the first hit, turned to face the ray (xyz); zero for none.
+    Normal,
+    /// The id of the shape hit, plus one (0 for none), in all three channels.
+    Id,
+}
+
+/// Maps a raw AOV image to displayable colours: depth to grey (near is bright, 0 for no hit,
+/// scaled by the farthest hit), normals to `n / 2 + 1/2`, ids to distinct hashed colours.
+pub fn display_aov(image: &Image, aov: Aov) -> Image {
+    let far = image
+        .pixels()
+        .iter()
+        .map(|p| p[0])
+        .filter(|d| d.is_finite())
+        .fold(0.0f32, f32::max);
+    let mut out = image.clone();
+    for y in 0..image.height() {
+        for x in 0..image.width() {
+            let p = image.pixel(x, y);
+            let v = match aov {
+                Aov::Depth if p[0].is_finite() && far > 0.0 => {
+                    let g = 1.0 - 0.8 * p[0] / far;
+                    [g, g, g, 1.0]
+                }
+                Aov::Depth => [0.0, 0.0, 0.0, 1.0],
+                Aov::Normal => [p[0] * 0.5 + 0.5, p[1] * 0.5 + 0.5, p[2] * 0.5 + 0.5, 1.0],
+                Aov::Id if p[0] == 0.0 => [0.0, 0.0, 0.0, 1.0],
+                Aov::Id => {
+                    let h = hash3(0, p[0] as u64, 0);
+                    let c = |k: u32| ((h >> (8 * k)) & 0xff) as f32 / 255.0 * 0.8 + 0.2;
+                    [c(0), c(1), c(2), 1.0]
+                }
+            };
+            out.set_pixel(x, y, v);
+        }
+    }
+    out
 }
 
 impl Default for RenderSettings {
@@ -52,6 +100,7 @@ impl Default for RenderSettings {
             cutoff: 1.0 / 255.0,
             threads: 0,
             tile_size: 16,
+            aov: None,
         }
     }
 }
@@ -187,6 +236,40 @@ fn to_f32(c: Rgba) -> [f32; 4] {
     [c.x as f32, c.y as f32, c.z as f32, c.w as f32]
 }
 
+/// The raw AOV value of one ray.
+fn aov_value(
+    scene: &Scene,
+    ray: &crate::math::Ray,
+    aov: Aov,
+    view: &crate::math::Mat4,
+) -> [f32; 4] {
+    let Some((id, t)) = scene.intersect(ray, 0.0, Real::INFINITY) else {
+        return match aov {
+            Aov::Depth => [f32::INFINITY, f32::INFINITY, f32::INFINITY, 0.0],
+            _ => [0.0, 0.0, 0.0, 0.0],
+        };
+    };
+    match aov {
+        Aov::Depth => {
+            let d = -view.transform_point3(ray.at(t)).z as f32;
+            [d, d, d, 1.0]
+        }
+        Aov::Normal => {
+            let sp = scene.shapes()[id as usize].surface(ray, t);
+            let n = if sp.shading_normal.dot(ray.dir) > 0.0 {
+                -sp.shading_normal
+            } else {
+                sp.shading_normal
+            };
+            [n.x as f32, n.y as f32, n.z as f32, 1.0]
+        }
+        Aov::Id => {
+            let v = (id + 1) as f32;
+            [v, v, v, 1.0]
+        }
+    }
+}
+
 fn render_tile(
     scene: &Scene,
     s: &RenderSettings,
@@ -209,6 +292,24 @@ fn render_tile(
         sum / offsets.len() as Real
     };
     let mut pixels = Vec::with_capacity((tw * th) as usize);
+    if let Some(aov) = s.aov {
+        let view = scene.camera().pose.inverse();
+        for py in y0..y0 + th {
+            for px in x0..x0 + tw {
+                let ray = rays.ray(px as Real + 0.5, py as Real + 0.5);
+                tracer.counts.primary += 1;
+                pixels.push(aov_value(scene, &ray, aov, &view));
+            }
+        }
+        return Tile {
+            x: x0,
+            y: y0,
+            width: tw,
+            height: th,
+            pixels,
+            rays: tracer.counts,
+        };
+    }
     match s.sampling {
         Sampling::Adaptive { n, threshold } => {
             // Centre samples of the tile and a one-pixel border, so the decision for every

@@ -373,19 +373,42 @@ mod transformed {
 
     #[test]
     fn cast_with_a_transform_moves_the_shape_not_t() {
-        let square = Polygon::new(&[DVec2::new(-1.0, -1.0), DVec2::new(1.0, -1.0), DVec2::new(1.0, 1.0), DVec2::new(-1.0, 1.0)]).unwrap();
+        let square = Polygon::new(&[
+            DVec2::new(-1.0, -1.0),
+            DVec2::new(1.0, -1.0),
+            DVec2::new(1.0, 1.0),
+            DVec2::new(-1.0, 1.0),
+        ])
+        .unwrap();
         // Turned 90° and moved to (10, 0): the ray from (5, 0) meets its left face at x = 9.
-        let place = DAffine2::from_angle_translation(std::f64::consts::FRAC_PI_2, DVec2::new(10.0, 0.0));
+        let place =
+            DAffine2::from_angle_translation(std::f64::consts::FRAC_PI_2, DVec2::new(10.0, 0.0));
         let ray = Ray2::new(DVec2::new(5.0, 0.0), DVec2::new(2.0, 0.0));
-        let hit = square.cast_transformed(&place, &CastInput::new(ray)).unwrap();
-        assert!((hit.t - 2.0).abs() < 1e-12, "t = {} in units of the world ray", hit.t);
+        let hit = square
+            .cast_transformed(&place, &CastInput::new(ray))
+            .unwrap();
+        assert!(
+            (hit.t - 2.0).abs() < 1e-12,
+            "t = {} in units of the world ray",
+            hit.t
+        );
         assert!((hit.point - DVec2::new(9.0, 0.0)).length() < 1e-12);
         assert!((hit.normal - DVec2::new(-1.0, 0.0)).length() < 1e-12);
         // A non-uniform scale: the normal still comes back perpendicular to the world face.
         let stretch = DAffine2::from_scale(DVec2::new(3.0, 1.0));
         let diagonal = Ray2::new(DVec2::new(-10.0, 0.5), DVec2::new(1.0, 0.0));
-        let hit = square.cast_transformed(&stretch, &CastInput::new(diagonal)).unwrap();
-        assert!((hit.point.x + 3.0).abs() < 1e-12 && (hit.normal - DVec2::new(-1.0, 0.0)).length() < 1e-12);
-        assert!(square.cast_transformed(&DAffine2::from_scale(DVec2::ZERO), &CastInput::new(ray)).is_none(), "singular");
+        let hit = square
+            .cast_transformed(&stretch, &CastInput::new(diagonal))
+            .unwrap();
+        assert!(
+            (hit.point.x + 3.0).abs() < 1e-12
+                && (hit.normal - DVec2::new(-1.0, 0.0)).length() < 1e-12
+        );
+        assert!(
+            square
+                .cast_transformed(&DAffine2::from_scale(DVec2::ZERO), &CastInput::new(ray))
+                .is_none(),
+            "singular"
+        );
     }
 }

@@ -15,7 +15,8 @@
 //!   readme), so the lens's edge-to-edge angle is a little wider; screen right is view × up.
 //! - The recursion depth is 5 (the SPD's), `hither` is the near plane.
 //! - Surfaces are shaded from both sides (SRT always faces the normal to the viewer).
-//! - A `p` polygon that is not planar within SRT's tolerance is triangulated by ear clipping;
+//! - A `p` polygon of more than 16 vertices (the gears' 144-vertex faces), or one that is not
+//!   planar within SRT's tolerance, is triangulated by ear clipping (faster to trace);
 //!   `pp` polygons of more than three vertices become a fan of smooth triangles.
 //! - Degenerate entities (zero radius, zero-area polygons) are skipped with a warning.
 //! - The other format called NFF (Sense8's WorldToolKit format, which starts with `nff`) is
@@ -53,6 +54,9 @@ pub struct LoadReport {
 /// The largest vertex count a `p` or `pp` may claim (a guard against absurd counts; the
 /// vertices must still be there).
 const MAX_VERTICES: usize = 1 << 24;
+
+/// Polygons with more vertices than this are ear clipped into triangles when loaded.
+const LARGE_POLYGON: usize = 16;
 
 struct View {
     from: Vec3,
@@ -298,7 +302,9 @@ pub fn load_nff(
                 Err(_) => skipped(&t, tok, "cone", &mut report),
             },
             Entity::Polygon(tok, vs) => {
-                if sink.create_polygon(vs).is_ok() {
+                // Large polygons become triangles: a ray then tests a few triangles found by
+                // the BVH instead of every vertex of the face.
+                if vs.len() <= LARGE_POLYGON && sink.create_polygon(vs).is_ok() {
                     report.shapes += 1;
                 } else {
                     // Not planar enough (or degenerate): triangles from ear clipping.

@@ -31,7 +31,8 @@ const MAX_DEPTH: usize = 60;
 
 impl Bvh {
     /// Builds the tree over primitives with these world bounds. Primitives with empty or
-    /// non-finite bounds are left out (no ray can hit them).
+    /// non-finite bounds are left out (no ray can hit them). Node boxes hold the primitives'
+    /// [`Aabb::padded`] boxes, so the slab test never loses a touching ray.
     pub fn build(bounds: &[Aabb]) -> Self {
         let mut indices: Vec<u32> = (0..bounds.len() as u32)
             .filter(|&i| {
@@ -52,7 +53,7 @@ impl Bvh {
             let prims = &mut indices[start..end];
             let node_bounds = prims
                 .iter()
-                .fold(Aabb::EMPTY, |b, &i| b.union(bounds[i as usize]));
+                .fold(Aabb::EMPTY, |b, &i| b.union(bounds[i as usize].padded()));
             nodes[node].bounds = node_bounds;
             nodes[node].first = start as u32;
             nodes[node].count = prims.len() as u32;
@@ -101,7 +102,7 @@ impl Bvh {
         t_max: Real,
         mut hit: impl FnMut(u32, Real) -> Option<Real>,
     ) -> Option<(u32, Real)> {
-        let inv = ray.dir.recip();
+        let inv = crate::math::safe_recip(ray.dir);
         let mut best: Option<(u32, Real)> = None;
         let mut limit = t_max;
         let mut stack = [0u32; MAX_DEPTH + 4];
@@ -173,7 +174,7 @@ impl Bvh {
         t_max: Real,
         mut visit: impl FnMut(u32) -> Visit,
     ) -> bool {
-        let inv = ray.dir.recip();
+        let inv = crate::math::safe_recip(ray.dir);
         let mut stack = [0u32; MAX_DEPTH + 4];
         let mut top = 0usize;
         if self.indices.is_empty() {
@@ -307,7 +308,7 @@ mod tests {
                 Vec3::new(-3.0, 5.0, 4.0),
                 Vec3::new(a.cos() + 1.2, a.sin(), (a * 0.3).cos()),
             );
-            let inv = ray.dir.recip();
+            let inv = crate::math::safe_recip(ray.dir);
             let f = |i: u32, t_max: Real| boxes[i as usize].hit(ray.origin, inv, 0.0, t_max);
             let from_bvh = bvh.closest(&ray, 0.0, Real::INFINITY, f);
             let from_list = list::closest(boxes.len(), Real::INFINITY, f);
@@ -336,5 +337,28 @@ mod tests {
             .closest(&ray, 0.0, Real::INFINITY, |_, _| Some(1.0))
             .is_none());
         assert!(!bvh.visit(&ray, 0.0, Real::INFINITY, |_| Visit::Stop));
+    }
+}
+
+#[cfg(test)]
+mod grazing {
+    use super::*;
+
+    /// A ray lying in the plane of a flat (zero-thickness) box, parallel to it, still reaches
+    /// the primitive: the node boxes are padded.
+    #[test]
+    fn axis_aligned_ray_in_a_flat_box_reaches_its_primitive() {
+        let flat = Aabb::new(Vec3::new(-1.0, 0.0, -1.0), Vec3::new(1.0, 0.0, 1.0));
+        let bvh = Bvh::build(&[
+            flat,
+            flat.union(Aabb::new(Vec3::splat(5.0), Vec3::splat(6.0))),
+        ]);
+        let ray = Ray::new(Vec3::new(-3.0, 0.0, 0.0), Vec3::X);
+        let mut seen = Vec::new();
+        bvh.visit(&ray, 0.0, Real::INFINITY, |i| {
+            seen.push(i);
+            Visit::Continue
+        });
+        assert!(seen.contains(&0), "{seen:?}");
     }
 }

@@ -13,7 +13,7 @@
 //! let ray = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::X);
 //! // "Intersect" primitive i at its box's entry distance.
 //! let hit = bvh.closest(&ray, 0.0, Real::INFINITY, |i, t_max| {
-//!     boxes[i as usize].hit(ray.origin, ray.dir.recip(), 0.0, t_max)
+//!     boxes[i as usize].hit(ray.origin, srt_core::math::safe_recip(ray.dir), 0.0, t_max)
 //! });
 //! assert_eq!(hit.map(|h| h.0), Some(0));
 //! ```

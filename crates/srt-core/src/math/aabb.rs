@@ -54,6 +54,19 @@ impl Aabb {
         }
     }
 
+    /// This box grown by a few units of rounding of its coordinates in every direction (and by
+    /// at least the smallest positive number, so that no side has zero width): the BVH stores
+    /// these, so that its slab test never loses a ray that touches a shape's bounds.
+    #[inline]
+    pub fn padded(self) -> Self {
+        let pad = self.min.abs().max(self.max.abs()) * (8.0 * Real::EPSILON)
+            + Vec3::splat(Real::MIN_POSITIVE);
+        Self {
+            min: self.min - pad,
+            max: self.max + pad,
+        }
+    }
+
     /// True for the empty box.
     #[inline]
     pub fn is_empty(&self) -> bool {
@@ -95,23 +108,42 @@ impl Aabb {
         }
     }
 
-    /// Slab test against a ray given by its origin and the reciprocal of its direction.
+    /// Slab test against a ray given by its origin and [`safe_recip`] of its direction.
     /// Returns the entry parameter when the ray meets the box within `[t_min, t_max]`.
     /// Conservative: the exit distance is widened by pbrt's `1 + 2 gamma(3)`, so a ray that
-    /// touches the box is never lost to rounding. A zero direction component (infinite
-    /// reciprocal) works: the slab is either all of the ray or none of it.
+    /// touches the box is never lost to rounding. A zero direction component works: its
+    /// reciprocal is huge but finite, so no `0 * inf` NaN arises, and the slab is all of the ray
+    /// or none of it. The one case this loses is a ray lying exactly in a face plane and
+    /// parallel to it; [`Aabb::padded`] boxes (as the BVH stores) cover it. With no NaN
+    /// possible, the comparisons are plain `<`, single min/max instructions.
     #[inline]
     pub fn hit(&self, origin: Vec3, inv_dir: Vec3, t_min: Real, t_max: Real) -> Option<Real> {
         let t0 = (self.min - origin) * inv_dir;
         let t1 = (self.max - origin) * inv_dir;
-        // `min`/`max` ignore a NaN operand (0 * inf when the origin lies on a slab plane).
-        let near = t0.min(t1);
-        let far = t0.max(t1);
-        let enter = near.x.max(near.y).max(near.z).max(t_min);
-        let exit = far.x.min(far.y).min(far.z) * (1.0 + 2.0 * gamma(3));
-        let exit = exit.min(t_max);
+        let lo = |a: Real, b: Real| if a < b { a } else { b };
+        let hi = |a: Real, b: Real| if a > b { a } else { b };
+        let enter = hi(
+            hi(lo(t0.x, t1.x), lo(t0.y, t1.y)),
+            hi(lo(t0.z, t1.z), t_min),
+        );
+        let exit = lo(lo(hi(t0.x, t1.x), hi(t0.y, t1.y)), hi(t0.z, t1.z)) * (1.0 + 2.0 * gamma(3));
+        let exit = lo(exit, t_max);
         (enter <= exit).then_some(enter)
     }
+}
+
+/// The reciprocal of a direction with zero components replaced by the largest finite value of
+/// their sign, for [`Aabb::hit`].
+#[inline]
+pub fn safe_recip(d: Vec3) -> Vec3 {
+    let r = |v: Real| {
+        if v == 0.0 {
+            Real::MAX.copysign(v)
+        } else {
+            1.0 / v
+        }
+    };
+    Vec3::new(r(d.x), r(d.y), r(d.z))
 }
 
 #[cfg(test)]
@@ -121,7 +153,7 @@ mod tests {
     #[test]
     fn slab_hit_and_miss() {
         let b = Aabb::new(Vec3::splat(-1.0), Vec3::splat(1.0));
-        let inv = Vec3::new(1.0, 0.0, 0.0).recip();
+        let inv = safe_recip(Vec3::new(1.0, 0.0, 0.0));
         assert_eq!(
             b.hit(Vec3::new(-3.0, 0.0, 0.0), inv, 0.0, Real::INFINITY),
             Some(2.0)
@@ -133,10 +165,19 @@ mod tests {
         assert_eq!(b.hit(Vec3::new(-3.0, 0.0, 0.0), inv, 0.0, 1.5), None);
         // Origin inside: the entry is clamped to t_min.
         assert_eq!(b.hit(Vec3::ZERO, inv, 0.0, Real::INFINITY), Some(0.0));
-        // Grazing the face plane y = 1 counts.
+        // Grazing the face plane y = 1, parallel to it: the padded box (what the BVH stores)
+        // counts it; a zero-width box padded has width.
         assert!(b
+            .padded()
             .hit(Vec3::new(-3.0, 1.0, 0.0), inv, 0.0, Real::INFINITY)
             .is_some());
+        let flat = Aabb::new(Vec3::new(-1.0, 0.0, -1.0), Vec3::new(1.0, 0.0, 1.0)).padded();
+        assert!(flat
+            .hit(Vec3::new(-3.0, 0.0, 0.0), inv, 0.0, Real::INFINITY)
+            .is_some());
+        assert!(flat
+            .hit(Vec3::new(-3.0, 1e-9, 0.0), inv, 0.0, Real::INFINITY)
+            .is_none());
     }
 
     #[test]

@@ -13,7 +13,7 @@ mod aabb;
 mod ray;
 mod transform;
 
-pub use aabb::Aabb;
+pub use aabb::{safe_recip, Aabb};
 pub use ray::Ray;
 pub use transform::Transform;
 

@@ -91,6 +91,9 @@ impl Image {
             png::ColorType::Rgb
         });
         enc.set_depth(png::BitDepth::Eight);
+        // fdeflate's fast mode: several times faster than the default for a slightly larger
+        // file; rendering, not compression, should be what a run spends its time on.
+        enc.set_compression(png::Compression::Fast);
         if options.srgb {
             enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
         }

@@ -141,9 +141,11 @@ fn main() -> ExitCode {
             (
                 out,
                 cli.output,
+                // The demo is built by API calls, not parsed: all of its time is "build".
                 Box::new(|ctx: &mut Context| {
+                    let start = Instant::now();
                     srt_api::demo::original_demo(ctx)
-                        .map(|_| std::time::Duration::ZERO)
+                        .map(|_| start.elapsed())
                         .map_err(|e| e.to_string())
                 }),
             )

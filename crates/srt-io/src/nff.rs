@@ -136,8 +136,8 @@ pub fn load_nff(
                 t.keyword("resolution", "in the view ('v')")?;
                 let w = t.count("the horizontal resolution", 1 << 15)?;
                 let hres = t.count("the vertical resolution", 1 << 15)?;
-                if w == 0 || hres == 0 {
-                    return Err(t.error_at(&tok, "the resolution must not be zero".into()));
+                if w == 0 || hres == 0 || w * hres > 1 << 28 {
+                    return Err(t.error_at(&tok, format!("the resolution {w}x{hres} is out of range (not zero, at most 2^28 pixels)")));
                 }
                 view = Some(View {
                     from,

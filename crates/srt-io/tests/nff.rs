@@ -152,6 +152,12 @@ fn malformed_files_say_where_and_what_was_expected() {
             "{text:?}:\n got {e}\nwant {expected}"
         );
     }
+    let e =
+        error_of("v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 30000 30000\n");
+    assert!(
+        e.starts_with("bad.nff:1:1: the resolution 30000x30000 is out of range"),
+        "{e}"
+    );
     let e = error_of(&format!("{view}s 1 2 x 4\n"));
     assert!(
         e.starts_with("bad.nff:8:7: expected the sphere centre z (a number), found 'x'"),

@@ -109,10 +109,13 @@ fn sampling_modes_differ_and_jitter_depends_on_the_seed() {
     assert_ne!(single, grid);
     assert_ne!(grid, j1);
     assert_ne!(j1, j2);
-    // Adaptive with threshold 0 super samples every pixel that differs at all from a
-    // neighbour, which here is nearly all: it equals the grid where it samples.
-    let adaptive_all = render(Some(SuperSamplingMode::Adaptive { threshold: -0.0 }));
+    // Adaptive super samples where neighbours differ: with threshold 0 that is most pixels, so
+    // the image changes; above 3 (the largest possible difference) no pixel is, and the image
+    // is exactly the one-sample image.
+    let adaptive_all = render(Some(SuperSamplingMode::Adaptive { threshold: 0.0 }));
     assert_ne!(adaptive_all, single);
+    let adaptive_none = render(Some(SuperSamplingMode::Adaptive { threshold: 3.5 }));
+    assert_eq!(adaptive_none, single);
 }
 
 /// The original demo with every length multiplied by `s`, through the modelview and the

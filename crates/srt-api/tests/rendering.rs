@@ -244,24 +244,29 @@ fn total_internal_reflection_past_the_critical_angle() {
 
 #[test]
 fn facing_mirrors_stop_at_the_depth_limit() {
-    // Two parallel mirrors with emission 0.1 each and no lights: a ray bouncing between them
-    // collects 0.1 per hit, and there are exactly `max_depth` hits.
-    let mut ctx = Context::default();
-    ctx.begin_scene().unwrap();
-    ctx.enable_light(0, false).unwrap();
-    ctx.mat_ambient(rgba(0.0, 0.0, 0.0, 1.0)).unwrap();
-    ctx.mat_emission(rgba(0.1, 0.0, 0.0, 1.0)).unwrap();
-    ctx.mat_reflectivity(1.0).unwrap();
-    for z in [-1.0, 1.0] {
-        ctx.create_polygon(&[
-            Vec3::new(-5.0, -5.0, z),
-            Vec3::new(5.0, -5.0, z),
-            Vec3::new(5.0, 5.0, z),
-            Vec3::new(-5.0, 5.0, z),
-        ])
-        .unwrap();
-    }
-    let scene = ctx.end_scene().unwrap();
+    // Two parallel mirrors at z = ±1, unlit, with this emission and reflectivity.
+    let mirrors = |emission: Real, reflectivity: Real| {
+        let mut ctx = Context::default();
+        ctx.begin_scene().unwrap();
+        ctx.enable_light(0, false).unwrap();
+        ctx.mat_ambient(rgba(0.0, 0.0, 0.0, 1.0)).unwrap();
+        ctx.mat_emission(rgba(emission, 0.0, 0.0, 1.0)).unwrap();
+        ctx.mat_reflectivity(reflectivity).unwrap();
+        for z in [-1.0, 1.0] {
+            let corner = |x: Real, y: Real| Vec3::new(x, y, z);
+            ctx.create_polygon(&[
+                corner(-5.0, -5.0),
+                corner(5.0, -5.0),
+                corner(5.0, 5.0),
+                corner(-5.0, 5.0),
+            ])
+            .unwrap();
+        }
+        ctx.end_scene().unwrap()
+    };
+    // Emission 0.1 each: a ray bouncing between them collects 0.1 per hit, and there are
+    // exactly `max_depth` hits.
+    let scene = mirrors(0.1, 1.0);
     for depth in [1, 3, 6, 9] {
         let mut tracer = Tracer::new(&scene, depth, 1.0 / 255.0);
         let c = tracer.trace_primary(&Ray::new(Vec3::ZERO, Vec3::Z));
@@ -273,21 +278,7 @@ fn facing_mirrors_stop_at_the_depth_limit() {
     }
     // The 1/255 cutoff stops a path whose weight falls below it: reflectivity 0.1 gives weights
     // 0.1, 0.01, 0.001 (< 1/255), so only three hits, whatever the depth limit.
-    let mut ctx = Context::default();
-    ctx.begin_scene().unwrap();
-    ctx.enable_light(0, false).unwrap();
-    ctx.mat_ambient(rgba(0.0, 0.0, 0.0, 1.0)).unwrap();
-    ctx.mat_reflectivity(0.1).unwrap();
-    for z in [-1.0, 1.0] {
-        ctx.create_polygon(&[
-            Vec3::new(-5.0, -5.0, z),
-            Vec3::new(5.0, -5.0, z),
-            Vec3::new(5.0, 5.0, z),
-            Vec3::new(-5.0, 5.0, z),
-        ])
-        .unwrap();
-    }
-    let scene = ctx.end_scene().unwrap();
+    let scene = mirrors(0.0, 0.1);
     let mut tracer = Tracer::new(&scene, 20, 1.0 / 255.0);
     tracer.trace_primary(&Ray::new(Vec3::ZERO, Vec3::Z));
     assert_eq!(tracer.counts.secondary, 2);

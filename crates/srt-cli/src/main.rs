@@ -86,7 +86,7 @@ struct Output {
     #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
     target: Option<[f64; 3]>,
     /// OBJ vertical field of view in degrees.
-    #[arg(long, default_value_t = 45.0)]
+    #[arg(long, default_value_t = 45.0, value_parser = parse_fov)]
     fov: f64,
     /// No progress and no statistics.
     #[arg(short, long)]
@@ -101,14 +101,25 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
         w.parse().map_err(|_| format!("bad width in '{s}'"))?,
         h.parse().map_err(|_| format!("bad height in '{s}'"))?,
     );
-    if w == 0 || h == 0 || w > 1 << 15 || h > 1 << 15 {
-        return Err(format!("size {w}x{h} is out of range (1 to 32768)"));
+    if w == 0 || h == 0 || w > 1 << 15 || h > 1 << 15 || w as u64 * h as u64 > 1 << 28 {
+        return Err(format!(
+            "size {w}x{h} is out of range (1 to 32768 a side, 2^28 pixels in all)"
+        ));
     }
     Ok((w, h))
 }
 
 /// Builds the scene into the context; returns the time spent building the BVH.
 type SceneBuilder = Box<dyn FnOnce(&mut Context) -> Result<std::time::Duration, String>>;
+
+fn parse_fov(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v > 0.0 && v < 180.0 => Ok(v),
+        _ => Err(format!(
+            "'{s}' is not a field of view between 0 and 180 degrees"
+        )),
+    }
+}
 
 fn parse_vec3(s: &str) -> Result<[f64; 3], String> {
     let v: Vec<f64> = s
@@ -173,27 +184,13 @@ fn main() -> ExitCode {
                     let name = scene.display().to_string();
                     match srt_io::detect_format(&text) {
                         Some(srt_io::Format::Nff) => {
-                            let report =
-                                srt_io::load_nff(&name, &text, srt_io::NffOptions { size }, ctx)
-                                    .map_err(|e| e.to_string())?;
-                            for w in &report.warnings {
-                                eprintln!("srt: {w}");
-                            }
-                            ctx.get_error(); // degenerate shapes were reported as warnings
-                            let bvh = Instant::now();
-                            ctx.end_scene().map_err(|e| e.to_string())?;
-                            Ok(bvh.elapsed())
+                            let loaded =
+                                srt_io::load_nff(&name, &text, srt_io::NffOptions { size }, ctx);
+                            finish_load(ctx, loaded)
                         }
                         Some(srt_io::Format::Obj) => {
-                            let report = srt_io::load_obj(&scene, &text, obj, ctx)
-                                .map_err(|e| e.to_string())?;
-                            for w in &report.warnings {
-                                eprintln!("srt: {w}");
-                            }
-                            ctx.get_error(); // degenerate faces were reported as warnings
-                            let bvh = Instant::now();
-                            ctx.end_scene().map_err(|e| e.to_string())?;
-                            Ok(bvh.elapsed())
+                            let loaded = srt_io::load_obj(&scene, &text, obj, ctx);
+                            finish_load(ctx, loaded)
                         }
                         None => Err(format!(
                             "{name}: not a scene file SRT knows (NFF or Wavefront OBJ)"
@@ -256,6 +253,22 @@ fn main() -> ExitCode {
         win.wait_close();
     }
     ExitCode::SUCCESS
+}
+
+/// Prints a loader's warnings and ends the scene; returns the time the BVH build took.
+fn finish_load(
+    ctx: &mut Context,
+    loaded: Result<srt_io::LoadReport, srt_io::LoadError>,
+) -> Result<std::time::Duration, String> {
+    let report = loaded.map_err(|e| e.to_string())?;
+    for w in &report.warnings {
+        eprintln!("srt: {w}");
+    }
+    // Shapes the API refused (degenerate ones) were reported as warnings just above.
+    ctx.get_error();
+    let bvh = Instant::now();
+    ctx.end_scene().map_err(|e| e.to_string())?;
+    Ok(bvh.elapsed())
 }
 
 fn apply_options(ctx: &mut Context, o: &Output) -> Result<(), String> {
@@ -351,6 +364,11 @@ mod tests {
         assert!(parse_size("0x10").is_err());
         assert!(parse_size("10").is_err());
         assert!(parse_size("axb").is_err());
+        assert!(
+            parse_size("32768x32768").is_err(),
+            "more pixels than a context takes"
+        );
+        assert!(parse_fov("0").is_err() && parse_fov("180").is_err() && parse_fov("60").is_ok());
     }
 
     #[test]

@@ -41,6 +41,23 @@ impl fmt::Display for LoadError {
 
 impl std::error::Error for LoadError {}
 
+impl LoadError {
+    /// SRT's API refused a call the loader made for the file as a whole (its size, lens or
+    /// setup): the options were out of range, or the loader has a bug. Reported at the start of
+    /// the file, since no line is to blame.
+    pub(crate) fn refused(file: &str, what: &str, e: srt_api::ApiError) -> Self {
+        LoadError {
+            loc: FileLoc {
+                file: file.to_owned(),
+                line: 1,
+                column: 1,
+            },
+            message: format!("SRT refused the scene's {what} ({e})"),
+            line_text: String::new(),
+        }
+    }
+}
+
 /// Something a loader skipped or chose, returned to the caller (never printed by the library).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Warning {

@@ -242,15 +242,7 @@ pub fn load_nff(
     // Drive the sink: size, lens, camera, then the scene.
     let size = options.size.unwrap_or(view.resolution);
     report.size = size;
-    let api = |e: ApiError| LoadError {
-        loc: crate::error::FileLoc {
-            file: file.into(),
-            line: 0,
-            column: 0,
-        },
-        message: format!("the scene was refused: {e}"),
-        line_text: String::new(),
-    };
+    let api = |e: ApiError| LoadError::refused(file, "setup", e);
     sink.set_size(size.0, size.1).map_err(api)?;
     let rows = size.1 as Real;
     let half =

@@ -573,21 +573,22 @@ pub fn load_obj(
     } else {
         (bounds.extent().length() * 0.5).max(1e-6)
     };
-    let api = |e: srt_api::ApiError| LoadError {
-        loc: FileLoc {
-            file: file.clone(),
-            line: 0,
-            column: 0,
-        },
-        message: format!("the scene was refused: {e}"),
-        line_text: String::new(),
-    };
+    let api = |e: srt_api::ApiError| LoadError::refused(&file, "setup", e);
     let (w, h) = options.size;
-    sink.set_size(w, h).map_err(api)?;
+    if !(options.fov > 0.0 && options.fov < 180.0) {
+        return Err(LoadError::refused(
+            &file,
+            &format!("field of view {}°", options.fov),
+            srt_api::ApiError::InvalidValue,
+        ));
+    }
+    sink.set_size(w, h)
+        .map_err(|e| LoadError::refused(&file, &format!("image size {w}x{h}"), e))?;
     let aspect = w as Real / h as Real;
-    let half_fov = (options.fov.to_radians() * 0.5)
-        .min((options.fov.to_radians() * 0.5).atan2(1.0 / aspect.min(1.0)));
-    let distance = radius / half_fov.sin() * 1.05;
+    // Fit the bounding sphere in the narrower of the two fields of view.
+    let half_vertical = options.fov.to_radians() * 0.5;
+    let half_horizontal = (half_vertical.tan() * aspect).atan();
+    let distance = radius / half_vertical.min(half_horizontal).sin() * 1.05;
     let target = options.target.unwrap_or(centre);
     let eye = options
         .eye
@@ -598,14 +599,11 @@ pub fn load_obj(
         (distance - radius).max(radius * 1e-3).min(distance * 0.5) * 0.1,
     )
     .map_err(api)?;
-    sink.look_at(eye, target, Vec3::Y).map_err(|_| {
-        c.err(
-            &Line {
-                number: 0,
-                text: "".into(),
-            },
-            0,
-            "the camera's eye equals its target".into(),
+    sink.look_at(eye, target, Vec3::Y).map_err(|e| {
+        LoadError::refused(
+            &file,
+            "camera (the eye equals the target, or looks straight along +y, the up direction)",
+            e,
         )
     })?;
     sink.clear_color(Rgba::new(0.08, 0.08, 0.1, 1.0))

@@ -69,9 +69,3 @@ pub fn gamma(n: u32) -> Real {
     let e = Real::EPSILON * 0.5 * n as Real;
     e / (1.0 - e)
 }
-
-/// Returns true when every component of `v` is finite.
-#[inline]
-pub fn is_finite3(v: Vec3) -> bool {
-    v.is_finite()
-}

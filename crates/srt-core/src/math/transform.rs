@@ -1,4 +1,4 @@
-use super::{Aabb, Mat3, Mat4, Ray, Real, Vec3, Vec4};
+use super::{Aabb, Mat3, Mat4, Ray, Real, Vec3};
 
 /// An affine transform stored with its inverse (pbrt's `Transform`): points, vectors and
 /// normals each have their own method, and normals use the inverse transpose, so a sphere
@@ -80,12 +80,6 @@ impl Transform {
             self.inv.transform_point3(ray.origin),
             self.inv.transform_vector3(ray.dir),
         )
-    }
-
-    /// Transforms a homogeneous point.
-    #[inline]
-    pub fn point4(&self, p: Vec4) -> Vec4 {
-        self.m * p
     }
 
     /// True when the linear part has a negative determinant (it mirrors, flipping front faces).

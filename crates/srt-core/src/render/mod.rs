@@ -292,26 +292,18 @@ fn render_tile(
         sum / offsets.len() as Real
     };
     let mut pixels = Vec::with_capacity((tw * th) as usize);
-    if let Some(aov) = s.aov {
-        let view = scene.camera().pose.inverse();
-        for py in y0..y0 + th {
-            for px in x0..x0 + tw {
-                let ray = rays.ray(px as Real + 0.5, py as Real + 0.5);
-                tracer.counts.primary += 1;
-                pixels.push(aov_value(scene, &ray, aov, &view));
+    match (s.aov, s.sampling) {
+        (Some(aov), _) => {
+            let view = scene.camera().pose.inverse();
+            for py in y0..y0 + th {
+                for px in x0..x0 + tw {
+                    let ray = rays.ray(px as Real + 0.5, py as Real + 0.5);
+                    tracer.counts.primary += 1;
+                    pixels.push(aov_value(scene, &ray, aov, &view));
+                }
             }
         }
-        return Tile {
-            x: x0,
-            y: y0,
-            width: tw,
-            height: th,
-            pixels,
-            rays: tracer.counts,
-        };
-    }
-    match s.sampling {
-        Sampling::Adaptive { n, threshold } => {
+        (None, Sampling::Adaptive { n, threshold }) => {
             // Centre samples of the tile and a one-pixel border, so the decision for every
             // pixel is the same whatever the tiling.
             let (bx0, by0) = (x0.saturating_sub(1), y0.saturating_sub(1));
@@ -342,7 +334,7 @@ fn render_tile(
                 }
             }
         }
-        sampling => {
+        (None, sampling) => {
             for py in y0..y0 + th {
                 for px in x0..x0 + tw {
                     pixels.push(to_f32(sample_pixel(&mut tracer, px, py, &sampling)));

@@ -1,7 +1,7 @@
 use crate::{ApiError, MatrixMode, Primitive, SuperSamplingMode};
 use srt_core::camera::{Camera, Lens};
 use srt_core::light::Light;
-use srt_core::material::Material;
+use srt_core::material::{Material, SpecularModel};
 use srt_core::math::{Mat4, Real, Rgba, Transform, Vec2, Vec3, Vec4};
 use srt_core::render::{self, Aov, RenderOutput, RenderSettings, Sampling};
 use srt_core::scene::{Scene, SceneParts};
@@ -9,7 +9,8 @@ use srt_core::shape::{Cone, OrientedBox, Polygon, Shape, Sphere, Triangle, Trian
 use srt_core::texture::{Texture, Wrap};
 use std::sync::Arc;
 
-/// Lights a context has (GL's minimum is 8; scene files may have more).
+/// Numbered lights a context has (GL's minimum is 8). Scenes may have any number more through
+/// [`Context::add_light`], which is what scene-file loaders use.
 pub const MAX_LIGHTS: usize = 32;
 /// Depth of each matrix stack (Mesa's value for both).
 pub const MAX_STACK_DEPTH: usize = 32;
@@ -532,6 +533,39 @@ impl Context {
         self.edit_light(&k, ok, |l, _| l.attenuation = k)
     }
 
+    /// Adds `light` to the scene being built, besides the [`MAX_LIGHTS`] numbered lights and
+    /// with no limit on their number (scene files may have hundreds of lights; the numbered,
+    /// GL-style lights keep GL's fixed set). Its position and spot direction are transformed by
+    /// the modelview current now, as [`Context::light_position`] and
+    /// [`Context::spot_direction`] do; it is on for this scene only. `InvalidOperation` outside
+    /// a scene, `InvalidValue` for a value the single light setters refuse.
+    pub fn add_light(&mut self, light: Light) -> ApiResult {
+        let r = (|| {
+            self.outside_primitive()?;
+            let colours = [light.ambient, light.diffuse, light.specular, light.position];
+            let k = light.attenuation;
+            let valid = colours.iter().all(|c| c.is_finite())
+                && light.spot_direction.is_finite()
+                && (0.0..=128.0).contains(&light.spot_exponent)
+                && ((0.0..=90.0).contains(&light.spot_cutoff) || light.spot_cutoff == 180.0)
+                && k.iter().all(|&v| v >= 0.0 && v.is_finite())
+                && k.iter().any(|&v| v > 0.0);
+            if !valid {
+                return Err(ApiError::InvalidValue);
+            }
+            let mv = self.matrix(MatrixMode::ModelView);
+            let parts = self.building.as_mut().ok_or(ApiError::InvalidOperation)?;
+            parts.lights.try_reserve(1)?;
+            parts.lights.push(Light {
+                position: mv * light.position,
+                spot_direction: mv.transform_vector3(light.spot_direction),
+                ..light
+            });
+            Ok(())
+        })();
+        self.check(r)
+    }
+
     /// The scene ambient `a_cs` (`glLightModel(GL_LIGHT_MODEL_AMBIENT)`); SRT's default is 0.
     pub fn light_model_ambient(&mut self, c: Rgba) -> ApiResult {
         self.set_state(c.is_finite(), |ctx| ctx.scene_ambient = c)
@@ -567,7 +601,8 @@ impl Context {
     }
 
     /// Replaces the whole current material (for loaders); its values are checked as the
-    /// single setters check them.
+    /// single setters check them, the shininess as [`Context::mat_specular_exponent`] does (no
+    /// upper limit).
     pub fn set_material(&mut self, m: Material) -> ApiResult {
         let colours = [m.ambient, m.diffuse, m.specular, m.emission];
         let scalars = [
@@ -577,7 +612,9 @@ impl Context {
             m.refraction_index,
         ];
         let valid = colours.iter().all(|c| c.is_finite())
-            && (0.0..=128.0).contains(&m.shininess)
+            && m.filter.is_finite()
+            && m.filter.min_element() >= 0.0
+            && m.shininess >= 0.0
             && m.reflectivity >= 0.0
             && m.transmission >= 0.0
             && m.refraction_index > 0.0
@@ -605,9 +642,28 @@ impl Context {
         self.edit_material(&c.to_array(), true, |m| m.emission = c)
     }
 
-    /// Material shininess (specular exponent), 0 to 128.
+    /// Material shininess (specular exponent), 0 to 128 (GL's `GL_SHININESS` and its range).
     pub fn mat_shininess(&mut self, s: Real) -> ApiResult {
         self.edit_material(&[s], (0.0..=128.0).contains(&s), |m| m.shininess = s)
+    }
+
+    /// The specular exponent without GL's upper limit of 128 (≥ 0): for Phong highlights,
+    /// whose exponents run higher, and for scene files that ask for more.
+    pub fn mat_specular_exponent(&mut self, s: Real) -> ApiResult {
+        self.edit_material(&[s], s >= 0.0, |m| m.shininess = s)
+    }
+
+    /// Which highlight the material has: GL's Blinn–Phong `(N·H)^s` (the default) or Phong's
+    /// `(R·V)^s`.
+    pub fn mat_specular_model(&mut self, model: SpecularModel) -> ApiResult {
+        self.edit_material(&[], true, |m| m.specular_model = model)
+    }
+
+    /// The filter colour of transmitted light (RGB, each ≥ 0; white by default): the refracted
+    /// ray is weighted by transmission · filter, and shadow rays through the surface are
+    /// multiplied by it at each crossing.
+    pub fn mat_filter(&mut self, c: Vec3) -> ApiResult {
+        self.edit_material(&c.to_array(), c.min_element() >= 0.0, |m| m.filter = c)
     }
 
     /// Weight of the mirror-reflected ray (≥ 0).
@@ -739,7 +795,11 @@ impl Context {
             if self.building.is_some() {
                 return Err(ApiError::InvalidOperation);
             }
-            self.building = Some(SceneParts::default());
+            // No lights yet: the numbered ones join at `end_scene`, `add_light` adds others.
+            self.building = Some(SceneParts {
+                lights: Vec::new(),
+                ..SceneParts::default()
+            });
             Ok(())
         });
         self.check(r)
@@ -755,9 +815,12 @@ impl Context {
     pub fn end_scene(&mut self) -> ApiResult<Arc<Scene>> {
         let r = self.outside_primitive().and_then(|_| {
             let mut parts = self.building.take().ok_or(ApiError::InvalidOperation)?;
+            // The enabled numbered lights first, then those added to this scene.
+            let added = std::mem::take(&mut parts.lights);
             parts.lights = (0..MAX_LIGHTS)
                 .filter(|&i| self.light_enabled[i])
                 .map(|i| self.lights[i])
+                .chain(added)
                 .collect();
             parts.camera = Camera {
                 pose: self.matrix(MatrixMode::Projection),

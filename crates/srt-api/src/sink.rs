@@ -3,6 +3,7 @@
 //! loader test is "this file makes these calls", with no rendering.
 
 use crate::{ApiResult, Context};
+use srt_core::light::Light;
 use srt_core::material::Material;
 use srt_core::math::{Real, Rgba, Vec3, Vec4};
 use srt_core::shape::TriangleAttributes;
@@ -25,6 +26,9 @@ pub trait SceneSink {
     fn light_diffuse(&mut self, c: Rgba) -> ApiResult;
     fn light_specular(&mut self, c: Rgba) -> ApiResult;
     fn light_position(&mut self, p: Vec4) -> ApiResult;
+    /// A light of the scene being built, beyond the numbered ones: scene files are not held
+    /// to [`crate::MAX_LIGHTS`].
+    fn add_light(&mut self, light: Light) -> ApiResult;
     fn set_material(&mut self, m: Material) -> ApiResult;
     fn create_sphere(&mut self, center: Vec3, radius: Real) -> ApiResult;
     fn create_polygon(&mut self, vertices: &[Vec3]) -> ApiResult;
@@ -80,6 +84,9 @@ impl SceneSink for Context {
     }
     fn light_position(&mut self, p: Vec4) -> ApiResult {
         Context::light_position(self, p)
+    }
+    fn add_light(&mut self, light: Light) -> ApiResult {
+        Context::add_light(self, light)
     }
     fn set_material(&mut self, m: Material) -> ApiResult {
         Context::set_material(self, m)

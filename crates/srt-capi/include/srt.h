@@ -104,6 +104,17 @@ extern "C" {
  */
 #define SRT_CLAMP 33071
 
+/*
+ `srtMatSpecularModel`: OpenGL's Blinn–Phong highlight, `(N·H)^shininess` (the default).
+ */
+#define SRT_BLINN_PHONG 7440
+
+/*
+ `srtMatSpecularModel`: Phong's own highlight, `(R·V)^shininess`, with `R` the light
+ direction mirrored about the normal (POV-Ray's `phong`, NFF's Shine).
+ */
+#define SRT_PHONG 7441
+
 #if !defined(SRT_SINGLE)
 /*
  The scalar type of every coordinate and colour: `double`, or `float` when the library is
@@ -425,7 +436,7 @@ void srtMatSpecular4(srtReal r, srtReal g, srtReal b, srtReal a);
 void srtMatEmission4(srtReal r, srtReal g, srtReal b, srtReal a);
 
 /*
- Material shininess (0 to 128).
+ Material shininess (0 to 128, OpenGL's range; `srtMatSpecularExponent` has no upper limit).
  */
 void srtMatShininess(srtReal shininess);
 
@@ -443,6 +454,28 @@ void srtMatTransmission(srtReal transmission);
  Index of refraction.
  */
 void srtMatRefraction(srtReal index);
+
+/*
+ Which highlight the current material has: `SRT_BLINN_PHONG` (the default, OpenGL's) or
+ `SRT_PHONG`; `SRT_INVALID_ENUM` for anything else. A program ported from the original SRT
+ gets Blinn–Phong highlights (the original's specular term was neither model); the original's
+ promise of "Phong illumination" is `srtMatSpecularModel(SRT_PHONG)`. For one exponent Phong's
+ highlight is tighter: Blinn–Phong needs about four times the exponent to match it.
+ */
+void srtMatSpecularModel(int model);
+
+/*
+ The specular exponent without `srtMatShininess`'s limit of 128 (any value ≥ 0), for Phong
+ highlights and for scenes that ask for more.
+ */
+void srtMatSpecularExponent(srtReal exponent);
+
+/*
+ The filter colour of transmitted light (each channel ≥ 0; white by default): the refracted
+ ray is weighted by transmission × filter, and shadow rays through the surface are multiplied
+ by it at each crossing (coloured glass; MTL's `Tf`, POV-Ray's `filter`).
+ */
+void srtMatFilter3(srtReal r, srtReal g, srtReal b);
 
 /*
  Starts a scene.

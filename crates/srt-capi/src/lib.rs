@@ -822,7 +822,7 @@ pub extern "C" fn srtMatEmission4(r: srtReal, g: srtReal, b: srtReal, a: srtReal
     with_context(|c| c.mat_emission(rgba(r, g, b, a)));
 }
 
-/// Material shininess (0 to 128).
+/// Material shininess (0 to 128, OpenGL's range; `srtMatSpecularExponent` has no upper limit).
 #[no_mangle]
 pub extern "C" fn srtMatShininess(shininess: srtReal) {
     with_context(|c| c.mat_shininess(shininess as Real));
@@ -844,6 +844,42 @@ pub extern "C" fn srtMatTransmission(transmission: srtReal) {
 #[no_mangle]
 pub extern "C" fn srtMatRefraction(index: srtReal) {
     with_context(|c| c.mat_refraction(index as Real));
+}
+
+/// `srtMatSpecularModel`: OpenGL's Blinn–Phong highlight, `(N·H)^shininess` (the default).
+pub const SRT_BLINN_PHONG: c_int = 0x1D10;
+/// `srtMatSpecularModel`: Phong's own highlight, `(R·V)^shininess`, with `R` the light
+/// direction mirrored about the normal (POV-Ray's `phong`, NFF's Shine).
+pub const SRT_PHONG: c_int = 0x1D11;
+
+/// Which highlight the current material has: `SRT_BLINN_PHONG` (the default, OpenGL's) or
+/// `SRT_PHONG`; `SRT_INVALID_ENUM` for anything else. A program ported from the original SRT
+/// gets Blinn–Phong highlights (the original's specular term was neither model); the original's
+/// promise of "Phong illumination" is `srtMatSpecularModel(SRT_PHONG)`. For one exponent Phong's
+/// highlight is tighter: Blinn–Phong needs about four times the exponent to match it.
+#[no_mangle]
+pub extern "C" fn srtMatSpecularModel(model: c_int) {
+    use srt_core::material::SpecularModel;
+    with_context(|c| match model {
+        SRT_BLINN_PHONG => c.mat_specular_model(SpecularModel::BlinnPhong),
+        SRT_PHONG => c.mat_specular_model(SpecularModel::Phong),
+        _ => Err(ApiError::InvalidEnum),
+    });
+}
+
+/// The specular exponent without `srtMatShininess`'s limit of 128 (any value ≥ 0), for Phong
+/// highlights and for scenes that ask for more.
+#[no_mangle]
+pub extern "C" fn srtMatSpecularExponent(exponent: srtReal) {
+    with_context(|c| c.mat_specular_exponent(exponent as Real));
+}
+
+/// The filter colour of transmitted light (each channel ≥ 0; white by default): the refracted
+/// ray is weighted by transmission × filter, and shadow rays through the surface are multiplied
+/// by it at each crossing (coloured glass; MTL's `Tf`, POV-Ray's `filter`).
+#[no_mangle]
+pub extern "C" fn srtMatFilter3(r: srtReal, g: srtReal, b: srtReal) {
+    with_context(|c| c.mat_filter(Vec3::new(r as Real, g as Real, b as Real)));
 }
 
 // ----- scenes and shapes ----------------------------------------------------------------------------

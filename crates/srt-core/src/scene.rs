@@ -18,7 +18,7 @@ use crate::accel::{list, Bvh, Visit};
 use crate::camera::Camera;
 use crate::light::Light;
 use crate::material::Material;
-use crate::math::{Aabb, Ray, Real, Rgba};
+use crate::math::{Aabb, Ray, Real, Rgba, Vec3};
 use crate::shape::Shape;
 use crate::texture::Texture;
 
@@ -159,12 +159,13 @@ impl Scene {
         })
     }
 
-    /// The fraction of light that passes along the ray in `(t_min, t_max)`: the product of
-    /// the transmission of every surface crossing (a closed glass sphere counts twice), 0 as soon
-    /// as an opaque shape is in the way. Bending is ignored (no caustics), as in Whitted's model.
+    /// The fraction of light that passes along the ray in `(t_min, t_max)`, per colour channel:
+    /// the product of `transmission · filter` of every surface crossing (a closed glass sphere
+    /// counts twice), 0 as soon as an opaque shape is in the way. Bending is ignored (no
+    /// caustics), as in Whitted's model.
     #[inline]
-    pub fn transmittance(&self, ray: &Ray, t_min: Real, t_max: Real) -> Real {
-        let mut factor = 1.0;
+    pub fn transmittance(&self, ray: &Ray, t_min: Real, t_max: Real) -> Vec3 {
+        let mut factor = Vec3::ONE;
         self.bvh.visit(ray, t_min, t_max, |i| {
             self.pass(i, ray, t_min, t_max, &mut factor)
         });
@@ -172,8 +173,8 @@ impl Scene {
     }
 
     /// [`Scene::transmittance`] by testing every shape.
-    pub fn transmittance_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Real {
-        let mut factor = 1.0;
+    pub fn transmittance_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Vec3 {
+        let mut factor = Vec3::ONE;
         list::visit_all(self.parts.shapes.len(), |i| {
             self.pass(i, ray, t_min, t_max, &mut factor)
         });
@@ -193,21 +194,23 @@ impl Scene {
     }
 
     #[inline]
-    fn pass(&self, i: u32, ray: &Ray, t_min: Real, t_max: Real, factor: &mut Real) -> Visit {
+    fn pass(&self, i: u32, ray: &Ray, t_min: Real, t_max: Real, factor: &mut Vec3) -> Visit {
         let shape = &self.parts.shapes[i as usize];
-        let t = self.material(i).transmission;
-        if t <= 0.0 {
+        let m = self.material(i);
+        let t = m.transmission_weight().min(Vec3::ONE);
+        if m.transmission <= 0.0 || t == Vec3::ZERO {
             if shape.occluded(ray, t_min, t_max) {
-                *factor = 0.0;
+                *factor = Vec3::ZERO;
                 return Visit::Stop;
             }
             return Visit::Continue;
         }
         let n = shape.crossings(ray, t_min, t_max);
         if n > 0 {
-            *factor *= t.min(1.0).powi(n as i32);
+            let n = n as i32;
+            *factor *= Vec3::new(t.x.powi(n), t.y.powi(n), t.z.powi(n));
         }
-        if *factor == 0.0 {
+        if *factor == Vec3::ZERO {
             Visit::Stop
         } else {
             Visit::Continue

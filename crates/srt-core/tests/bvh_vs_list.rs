@@ -84,6 +84,8 @@ fn scene(shapes: Vec<Option<Shape>>, transmissions: Vec<Real>) -> Scene {
     for (s, t) in shapes.into_iter().flatten().zip(transmissions) {
         let m = parts.add_material(Material {
             transmission: t,
+            // A coloured filter, so that the channels differ.
+            filter: Vec3::new(1.0, 0.5 + t * 0.5, t),
             ..Material::default()
         });
         parts.add_shape(s, m);
@@ -110,7 +112,7 @@ proptest! {
             prop_assert_eq!(a, b, "closest hit differs for {:?}", ray);
             let sa = scene.transmittance(&ray, 0.0, t_max);
             let sb = scene.transmittance_reference(&ray, 0.0, t_max);
-            prop_assert!((sa - sb).abs() <= 1e-5 * sb.max(1.0), "transmittance {} vs {}", sa, sb);
+            prop_assert!((sa - sb).abs().max_element() <= 1e-5, "transmittance {} vs {}", sa, sb);
             let occluded = scene.intersect_reference(&ray, 0.0, t_max).is_some();
             prop_assert_eq!(scene.occluded(&ray, 0.0, t_max), occluded);
         }

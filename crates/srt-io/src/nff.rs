@@ -1,33 +1,71 @@
-//! NFF, the Neutral File Format of Eric Haines' Standard Procedural Databases (SPD.md §4.6).
+//! NFF, the Neutral File Format of Eric Haines' Standard Procedural Databases (SPEC.md §4.6).
 //!
 //! Every entity is read: `v` (from, at, up, angle, hither, resolution), `b`, `l` with its
 //! optional colour, `f`, `c`, `s`, `p` (any size, concave too), `pp` (with vertex normals),
 //! and `#` comments. Statements may span lines; tokens are read in order.
 //!
-//! Choices where the format leaves one (each is what the SPD readme intends or suggests):
-//! - Light intensity is `sqrt(n) / (2 n)` for `n` lights (times the light's colour if given);
-//!   every object gets the same amount as ambient (`Ka = intensity · colour`, with the scene
-//!   ambient 1), so there is always an ambient term.
-//! - `f r g b Kd Ks Shine T ior`: diffuse `Kd·rgb`, specular `Ks` (white), reflectivity `Ks`
-//!   (Ks is both highlight and reflection weight), transmission `T`, index `ior`, shininess
-//!   `min(Shine, 128)` (GL's limit; SPD's 100000 means "no highlight").
-//! - The view angle is measured between the centres of the top and bottom pixel rows (the SPD
-//!   readme), so the lens's edge-to-edge angle is a little wider; screen right is view × up.
-//! - The recursion depth is 5 (the SPD's), `hither` is the near plane.
+//! **SRT renders an SPD scene as the SPD's reference images show it.** NFF.TXT says what the
+//! numbers are but leaves the lighting to the renderer; the reference images were made by
+//! POV-Ray from the POV-Ray files the SPD generators write for the same scenes, so what the
+//! generators' POV writer makes of each NFF value is the rule here (the SPD's POV output shows
+//! it). Rule by rule, with where it comes from:
+//!
+//! - **Lights** (`l x y z [r g b]`): each has intensity `1/sqrt(n)` for `n` lights, times its
+//!   colour when one is given, and no ambient part. The POV writer gives every light that
+//!   colour (0.57735 for three lights). The SPD readme's suggestion of `sqrt(n)/(2n)` is not
+//!   what the reference images show, and NFF itself has no intensity.
+//! - **No ambient:** the scene ambient is 0. The POV writer writes `ambient 0` for NFF
+//!   materials, and NFF has no ambient value.
+//! - **`f r g b Kd Ks Shine T ior`**, as the POV writer maps it:
+//!   - diffuse `Kd · rgb · (N·L)` (POV's `diffuse Kd` on the pigment `rgb`), scaled by
+//!     `1 − T` as every transmitting SRT surface is;
+//!   - highlight `Ks · (R·L)^Shine` in white: Phong's, with the light mirrored about the
+//!     normal against the view direction, not GL's half vector (POV's `phong Ks phong_size
+//!     Shine`). It is not scaled by `1 − T`. Shine is used as given, without GL's limit of
+//!     128: the SPD's generators derive it from a highlight half-angle and write 100000 for
+//!     "no highlight";
+//!   - reflection weight `Ks`, with no Fresnel term (POV's `reflection Ks`; NFF.TXT's Ks is
+//!     also Whitted's reflection coefficient);
+//!   - transmission `T` through the filter colour `rgb`: the refracted ray is weighted
+//!     `T · rgb`, and a shadow ray is multiplied by `T · rgb` at each crossing (POV's
+//!     `filter T` on the pigment with `refraction 1`), with index `ior` (the SPD writes ior 0
+//!     on opaque surfaces, where it does not matter).
+//! - **Background** `b`: the colour as written, with linear output (no gamma), as the
+//!   reference images have it. **Depth 5**: POV-Ray's default trace level, which the
+//!   references were made with.
+//! - **The view angle spans the image from edge to edge** (of the rows; the columns follow the
+//!   aspect of the resolution): the POV writer's camera is built that way and the reference
+//!   images agree. NFF.TXT's words measure it between the centres of the top and bottom pixel
+//!   rows instead; that is only a 0.2 % zoom at 512 rows, but it shifts every pixel of a fine
+//!   scene such as balls against its reference. Screen right is view × up (as POV-Ray, and the
+//!   references, have it).
+//! - **`hither`** is the near clipping distance. `hither 0` or a negative one, which SPD
+//!   generators and exporters write, means no near clipping: SRT then starts camera rays a
+//!   negligible distance from the eye (6e-6 of the eye–target distance; 5e-3 with the
+//!   `single` feature).
+//! - **Any number of lights:** they are added with [`SceneSink::add_light`], not as GL's
+//!   numbered lights, so [`MAX_LIGHTS`] does not limit a file.
 //! - Surfaces are shaded from both sides (SRT always faces the normal to the viewer).
 //! - A `p` polygon of more than 16 vertices (the gears' 144-vertex faces), or one that is not
 //!   planar within SRT's tolerance, is triangulated by ear clipping (faster to trace);
 //!   `pp` polygons of more than three vertices become a fan of smooth triangles.
 //! - Degenerate entities (zero radius, zero-area polygons) are skipped with a warning.
+//! - A view SRT cannot make camera rays for (a number too large or too small for its
+//!   precision, such as `from 1e30` or `angle 1e-320`) is an error at the value to blame, as
+//!   is a number that does not fit SRT's `Real` (with the `single` feature).
 //! - The other format called NFF (Sense8's WorldToolKit format, which starts with `nff`) is
 //!   recognised and refused by name.
 
 use crate::error::{LoadError, Warning};
 use crate::tokens::{Token, Tokens};
 use crate::triangulate::ear_clip;
-use srt_api::{ApiError, SceneSink, MAX_LIGHTS};
-use srt_core::material::Material;
-use srt_core::math::{Real, Rgba, Vec3, Vec4};
+#[cfg(doc)]
+use srt_api::MAX_LIGHTS;
+use srt_api::{ApiError, Context, MatrixMode, SceneSink};
+use srt_core::camera::{Camera, Lens};
+use srt_core::light::Light;
+use srt_core::material::{Material, SpecularModel};
+use srt_core::math::{Real, Rgba, Vec3};
 use srt_core::shape::TriangleAttributes;
 use std::collections::BTreeSet;
 
@@ -58,12 +96,22 @@ const MAX_VERTICES: usize = 1 << 24;
 /// Polygons with more vertices than this are ear clipped into triangles when loaded.
 const LARGE_POLYGON: usize = 16;
 
-struct View {
-    from: Vec3,
-    at: Vec3,
-    up: Vec3,
-    angle: Real,
-    hither: Real,
+/// The near distance, as a fraction of the eye–target distance, for `hither` ≤ 0 (no near
+/// clipping): the cube root of the precision's epsilon, 6e-6 in `f64` and 5e-3 in `f32`. It
+/// is small enough to clip nothing a scene puts in front of its camera, and large enough that
+/// the camera rays, which start on the near plane, keep their direction to far under a pixel.
+fn no_hither() -> Real {
+    Real::EPSILON.cbrt()
+}
+
+/// The view as read, with the tokens to blame for each part.
+struct View<'a> {
+    v: Token<'a>,
+    from: (Token<'a>, Vec3),
+    at: (Token<'a>, Vec3),
+    up: (Token<'a>, Vec3),
+    angle: (Token<'a>, Real),
+    hither: (Token<'a>, Real),
     resolution: (u32, u32),
 }
 
@@ -75,16 +123,133 @@ enum Entity<'a> {
     Patch(Token<'a>, Vec<Vec3>, Vec<Vec3>),
 }
 
+/// A number that is finite in SRT's `Real` (with the `single` feature, `1e39` is not).
+fn real(t: &mut Tokens, what: &str) -> Result<Real, LoadError> {
+    let tok = t.peek();
+    let v = t.number(what)?;
+    let r = v as Real;
+    match tok {
+        Some(tok) if !r.is_finite() => Err(t.error_at(
+            &tok,
+            format!("{what} {} is too large for SRT's precision", shown(v)),
+        )),
+        _ => Ok(r),
+    }
+}
+
 fn v3(t: &mut Tokens, what: &str) -> Result<Vec3, LoadError> {
     Ok(Vec3::new(
-        t.number(&format!("{what} x"))? as Real,
-        t.number(&format!("{what} y"))? as Real,
-        t.number(&format!("{what} z"))? as Real,
+        real(t, &format!("{what} x"))?,
+        real(t, &format!("{what} y"))?,
+        real(t, &format!("{what} z"))?,
     ))
 }
 
-fn real(t: &mut Tokens, what: &str) -> Result<Real, LoadError> {
-    Ok(t.number(what)? as Real)
+/// A number as a message shows it: in exponent form when it is very large or small.
+fn shown(v: f64) -> String {
+    if v != 0.0 && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// Whether SRT can make finite camera rays for `camera` at `size`: the test the renderer
+/// makes, and the rays through the corners and the centre.
+fn camera_works(camera: &Camera, (w, h): (u32, u32)) -> bool {
+    let Some(rays) = camera.ray_generator(w, h) else {
+        return false;
+    };
+    let (w, h) = (w as Real, h as Real);
+    [
+        (0.5, 0.5),
+        (w - 0.5, 0.5),
+        (0.5, h - 0.5),
+        (w - 0.5, h - 0.5),
+        (w / 2.0, h / 2.0),
+    ]
+    .iter()
+    .all(|&(x, y)| {
+        let r = rays.ray(x, y);
+        r.origin.is_finite() && r.dir.is_finite() && (r.dir.length() - 1.0).abs() < 1e-3
+    })
+}
+
+/// The lens and camera pose for the view at `size`, checked as the renderer will use them;
+/// an error at the value to blame when SRT cannot make camera rays for it.
+fn lens_and_pose(
+    file: &str,
+    t: &Tokens,
+    view: &View,
+    size: (u32, u32),
+) -> Result<(Real, Real), LoadError> {
+    let (angle_tok, angle) = view.angle;
+    let (hither_tok, hither) = view.hither;
+    let distance = (view.at.1 - view.from.1).length();
+    let near = if hither > 0.0 {
+        hither
+    } else {
+        distance * no_hither()
+    };
+    // The pose, made by the API's own look_at.
+    let mut probe =
+        Context::with_size(size.0, size.1).map_err(|e| LoadError::refused(file, "size", e))?;
+    if probe.look_at(view.from.1, view.at.1, view.up.1).is_err() {
+        let (tok, what) = if !(distance > 0.0) || !distance.is_finite() {
+            (
+                &view.at.0,
+                "'at' equals 'from', or their distance is out of SRT's range",
+            )
+        } else {
+            (
+                &view.up.0,
+                "'up' is zero, out of SRT's range, or parallel to the view direction",
+            )
+        };
+        return Err(t.error_at(tok, format!("the view is degenerate: {what}")));
+    }
+    let pose = probe.matrix(MatrixMode::Projection);
+    let camera = |fovy: Real, near: Real| Camera {
+        pose,
+        lens: Lens::Perspective {
+            fovy_degrees: fovy,
+            aspect: Some(size.0 as Real / size.1 as Real),
+            near,
+        },
+    };
+    if camera_works(&camera(angle, near), size) {
+        return Ok((angle, near));
+    }
+    // Find the part to blame: the pose with a plain lens, then the angle with a plain near.
+    let plain_near = (distance * 0.5).min(1.0);
+    let (tok, message) = if !camera_works(&camera(45.0, plain_near), size) {
+        (
+            &view.from.0,
+            "'from' and 'at' are too large, or too close together, for SRT's precision".to_string(),
+        )
+    } else if !camera_works(&camera(angle, plain_near), size) {
+        (
+            &angle_tok,
+            format!(
+                "the view angle {} is too small or too close to 180 degrees",
+                shown(angle as f64)
+            ),
+        )
+    } else if hither > 0.0 {
+        (
+            &hither_tok,
+            format!(
+                "hither {} is too large or too small for SRT's precision here",
+                shown(hither as f64)
+            ),
+        )
+    } else {
+        (&view.v, "the view is out of SRT's range".to_string())
+    };
+    Err(t.error_at(
+        tok,
+        format!("SRT cannot make camera rays for this view: {message}"),
+    ))
 }
 
 /// Loads NFF `text` (named `file` in messages) into `sink`: sets the size, lens, camera,
@@ -100,7 +265,7 @@ pub fn load_nff(
     let mut report = LoadReport::default();
     let mut view: Option<View> = None;
     let mut background = Rgba::new(0.0, 0.0, 0.0, 1.0);
-    let mut lights: Vec<(Token, Vec4, Option<Vec3>)> = Vec::new();
+    let mut lights: Vec<(Vec3, Option<Vec3>)> = Vec::new();
     let mut entities: Vec<Entity> = Vec::new();
     let mut unknown = BTreeSet::new();
     if let Some(first) = t.peek() {
@@ -114,25 +279,26 @@ pub fn load_nff(
     while let Some(tok) = t.next() {
         match tok.text {
             "v" => {
-                t.keyword("from", "in the view ('v')")?;
+                let f = t.keyword("from", "in the view ('v')")?;
                 let from = v3(&mut t, "the eye (from)")?;
-                t.keyword("at", "in the view ('v')")?;
+                let a = t.keyword("at", "in the view ('v')")?;
                 let at = v3(&mut t, "the target (at)")?;
-                t.keyword("up", "in the view ('v')")?;
+                let u = t.keyword("up", "in the view ('v')")?;
                 let up = v3(&mut t, "the up vector")?;
-                let a = t.keyword("angle", "in the view ('v')")?;
+                let a_tok = t.keyword("angle", "in the view ('v')")?;
                 let angle = real(&mut t, "the view angle in degrees")?;
                 if !(angle > 0.0 && angle < 180.0) {
                     return Err(t.error_at(
-                        &a,
-                        format!("the view angle must be between 0 and 180 degrees, not {angle}"),
+                        &a_tok,
+                        format!(
+                            "the view angle must be between 0 and 180 degrees, not {}",
+                            shown(angle as f64)
+                        ),
                     ));
                 }
+                // hither ≤ 0 means no near clipping (see the module's rules).
                 let h = t.keyword("hither", "in the view ('v')")?;
                 let hither = real(&mut t, "the hither (near) distance")?;
-                if !(hither > 0.0) {
-                    return Err(t.error_at(&h, format!("hither must be positive, not {hither}")));
-                }
                 t.keyword("resolution", "in the view ('v')")?;
                 let w = t.count("the horizontal resolution", 1 << 15)?;
                 let hres = t.count("the vertical resolution", 1 << 15)?;
@@ -140,11 +306,12 @@ pub fn load_nff(
                     return Err(t.error_at(&tok, format!("the resolution {w}x{hres} is out of range (not zero, at most 2^28 pixels)")));
                 }
                 view = Some(View {
-                    from,
-                    at,
-                    up,
-                    angle,
-                    hither,
+                    v: tok,
+                    from: (f, from),
+                    at: (a, at),
+                    up: (u, up),
+                    angle: (a_tok, angle),
+                    hither: (h, hither),
                     resolution: (w as u32, hres as u32),
                 });
             }
@@ -161,7 +328,7 @@ pub fn load_nff(
                     }
                     _ => None,
                 };
-                lights.push((tok, p.extend(1.0), colour));
+                lights.push((p, colour));
             }
             "f" => {
                 let rgb = v3(&mut t, "the fill colour (r g b)")?;
@@ -175,14 +342,17 @@ pub fn load_nff(
                     return Err(t.error_at(&tok, format!("a transmitting surface needs a positive index of refraction, not {ior}")));
                 }
                 let ior = if ior > 0.0 { ior } else { 1.0 };
+                let ks = ks.max(0.0);
                 let m = Material {
+                    ambient: Rgba::new(0.0, 0.0, 0.0, 1.0),
                     diffuse: (rgb * kd).extend(1.0),
                     specular: Vec3::splat(ks).extend(1.0),
-                    shininess: shine.clamp(0.0, 128.0),
-                    reflectivity: ks.max(0.0),
+                    shininess: shine.max(0.0),
+                    specular_model: SpecularModel::Phong,
+                    reflectivity: ks,
                     transmission: tr.max(0.0),
+                    filter: rgb.max(Vec3::ZERO),
                     refraction_index: ior,
-                    ambient: rgb.extend(1.0), // scaled by the light intensity below
                     ..Material::default()
                 };
                 entities.push(Entity::Fill(m));
@@ -234,42 +404,35 @@ pub fn load_nff(
             t.error_at_end("no view ('v') in the file: NFF needs one before the objects".into())
         );
     };
-    if lights.len() > MAX_LIGHTS {
-        let extra = &lights[MAX_LIGHTS].0;
-        return Err(t.error_at(extra, format!("too many lights: SRT has {MAX_LIGHTS}")));
-    }
 
     // Drive the sink: size, lens, camera, then the scene.
     let size = options.size.unwrap_or(view.resolution);
     report.size = size;
+    let (fovy, near) = lens_and_pose(file, &t, &view, size)?;
     let api = |e: ApiError| LoadError::refused(file, "setup", e);
     sink.set_size(size.0, size.1).map_err(api)?;
-    let rows = size.1 as Real;
-    let half =
-        (view.angle.to_radians() * 0.5).tan() * if rows > 1.0 { rows / (rows - 1.0) } else { 1.0 };
-    let fovy = 2.0 * half.atan().to_degrees();
-    sink.perspective(fovy, size.0 as Real / size.1 as Real, view.hither)
+    sink.perspective(fovy, size.0 as Real / size.1 as Real, near)
         .map_err(api)?;
-    sink.look_at(view.from, view.at, view.up).map_err(|_| {
-        LoadError { loc: crate::error::FileLoc { file: file.into(), line: 1, column: 1 }, message: "the view is degenerate: 'from' equals 'at' or 'up' is parallel to the view direction".into(), line_text: String::new() }
-    })?;
+    sink.look_at(view.from.1, view.at.1, view.up.1)
+        .map_err(api)?;
     sink.clear_color(background).map_err(api)?;
-    sink.light_model_ambient(Rgba::ONE).map_err(api)?;
+    sink.light_model_ambient(Rgba::new(0.0, 0.0, 0.0, 1.0))
+        .map_err(api)?;
     sink.max_depth(5).map_err(api)?;
     sink.begin_scene().map_err(api)?;
-    let n = lights.len().max(1) as Real;
-    let intensity = n.sqrt() / (2.0 * n);
-    for i in 0..MAX_LIGHTS.min(lights.len().max(1)) {
-        sink.enable_light(i, i < lights.len()).map_err(api)?;
-    }
-    for (i, (_, p, colour)) in lights.iter().enumerate() {
+    // The file's lights are the scene's only ones, as many as it has.
+    sink.enable_light(0, false).map_err(api)?;
+    let intensity = 1.0 / (lights.len().max(1) as Real).sqrt();
+    for (p, colour) in &lights {
         let c = (colour.unwrap_or(Vec3::ONE) * intensity).extend(1.0);
-        sink.light_index(i).map_err(api)?;
-        sink.light_ambient(Rgba::new(0.0, 0.0, 0.0, 1.0))
-            .map_err(api)?;
-        sink.light_diffuse(c).map_err(api)?;
-        sink.light_specular(c).map_err(api)?;
-        sink.light_position(*p).map_err(api)?;
+        sink.add_light(Light {
+            ambient: Rgba::new(0.0, 0.0, 0.0, 1.0),
+            diffuse: c,
+            specular: c,
+            position: p.extend(1.0),
+            ..Light::gl_default(0)
+        })
+        .map_err(api)?;
     }
     report.lights = lights.len();
     let skipped = |t: &Tokens, tok: &Token, what: &str, report: &mut LoadReport| {
@@ -280,11 +443,7 @@ pub fn load_nff(
     };
     for e in &entities {
         match e {
-            Entity::Fill(m) => {
-                let mut m = *m;
-                m.ambient = (m.ambient.truncate() * intensity).extend(1.0);
-                sink.set_material(m).map_err(api)?;
-            }
+            Entity::Fill(m) => sink.set_material(*m).map_err(api)?,
             Entity::Sphere(tok, c, r) => match sink.create_sphere(*c, *r) {
                 Ok(()) => report.shapes += 1,
                 Err(_) => skipped(&t, tok, "sphere", &mut report),

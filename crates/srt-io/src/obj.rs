@@ -13,9 +13,10 @@
 //!   anything else gets one warning per kind.
 //! - Faces: triangles stay triangles; a flat, planar n-gon stays one SRT polygon; others are
 //!   triangulated by ear clipping, never by a fan (concave faces are common).
-//! - MTL: `Ka Kd Ks Ke Ns Ni d Tr illum map_Kd` (PNG or JPEG, relative to the MTL file;
-//!   `-clamp on` clamps, otherwise it repeats; other options are ignored); `Ns` is clamped to
-//!   128; `d` is the diffuse
+//! - MTL: `Ka Kd Ks Ke Ns Ni d Tr Tf illum map_Kd` (PNG or JPEG, relative to the MTL file;
+//!   `-clamp on` clamps, otherwise it repeats; other options are ignored); `Ns` is used as
+//!   given (the format's range is 0 to 1000; GL's 128 limits only `srtMatShininess`); `Tf` is
+//!   the filter colour of transmitted light (illum 6, 7); `d` is the diffuse
 //!   alpha (`Tr = 1 - d`, and `d` wins when both appear); illum 3, 4, 5 reflect with the
 //!   luminance of Ks; 6 and 7 also refract with transmission 1 - luminance(Ks), 7 with Fresnel.
 //!   A missing MTL file, material or texture is a warning and a flat colour.
@@ -317,7 +318,8 @@ fn load_mtl(
             "Kd" => m.diffuse = colour(&w)?.truncate().extend(m.diffuse.w),
             "Ks" => m.specular = colour(&w)?,
             "Ke" => m.emission = colour(&w)?,
-            "Ns" => m.shininess = numbers(&c, &line, &w, 1, 1, "Ns")?[0].clamp(0.0, 128.0),
+            "Ns" => m.shininess = numbers(&c, &line, &w, 1, 1, "Ns")?[0].max(0.0),
+            "Tf" => m.filter = colour(&w)?.truncate().max(Vec3::ZERO),
             "Ni" => {
                 let v = numbers(&c, &line, &w, 1, 1, "Ni")?[0];
                 m.refraction_index = if v > 0.0 { v } else { 1.0 };

@@ -3,7 +3,8 @@
 
 use proptest::prelude::*;
 use srt_api::Context;
-use srt_core::material::Material;
+use srt_core::light::Light;
+use srt_core::material::{Material, SpecularModel};
 use srt_core::math::{Real, Rgba, Vec3, Vec4};
 
 mod common;
@@ -33,29 +34,34 @@ fn every_entity_makes_the_calls_a_user_would() {
     assert!(report.warnings.is_empty(), "{:?}", report.warnings);
     let calls = &rec.0;
     assert_eq!(calls[0], Call::Size(64, 48));
-    // The angle is between pixel-row centres: the lens is a little wider than 40 degrees.
-    let Call::Perspective(fovy, aspect, near) = calls[1] else {
-        panic!("{:?}", calls[1])
-    };
-    let expected = 2.0
-        * ((20.0 as Real).to_radians().tan() * 48.0 / 47.0)
-            .atan()
-            .to_degrees();
-    assert!((fovy - expected).abs() < 1e-9 && (aspect - 64.0 / 48.0).abs() < 1e-12 && near == 0.5);
+    // The angle spans the image rows from edge to edge, as the SPD's POV writer has it.
+    assert_eq!(calls[1], Call::Perspective(40.0, 64.0 / 48.0, 0.5));
     assert_eq!(
         calls[2],
         Call::LookAt(v(0.0, -8.0, 3.0), v(0.0, 0.0, 0.0), v(0.0, 0.0, 1.0))
     );
     assert_eq!(calls[3], Call::Clear(Rgba::new(0.1, 0.2, 0.3, 1.0)));
-    assert_eq!(calls[4], Call::Ambient(Rgba::ONE));
+    assert_eq!(calls[4], Call::Ambient(Rgba::new(0.0, 0.0, 0.0, 1.0)));
     assert_eq!(calls[5], Call::Depth(5));
     assert_eq!(calls[6], Call::Begin);
-    // Two lights of intensity sqrt(2) / 4, the second tinted.
-    let i = (2.0 as Real).sqrt() / 4.0;
-    assert!(calls.contains(&Call::LightDiffuse(Rgba::new(i, i, i, 1.0))));
-    assert!(calls.contains(&Call::LightDiffuse(Rgba::new(i, i * 0.5, i * 0.25, 1.0))));
-    assert!(calls.contains(&Call::LightPosition(Vec4::new(-5.0, -5.0, 10.0, 1.0))));
-    // The first fill: diffuse Kd·rgb, specular and reflectivity Ks, ambient intensity·rgb.
+    assert_eq!(calls[7], Call::Enable(0, false), "only the file's lights");
+    // Two lights of intensity 1/sqrt(2), the second tinted, with no ambient.
+    let lights: Vec<&Light> = calls
+        .iter()
+        .filter_map(|c| match c {
+            Call::AddLight(l) => Some(l),
+            _ => None,
+        })
+        .collect();
+    let i = 1.0 / (2.0 as Real).sqrt();
+    assert_eq!(lights.len(), 2);
+    assert_eq!(lights[0].diffuse, Rgba::new(i, i, i, 1.0));
+    assert_eq!(lights[0].specular, lights[0].diffuse);
+    assert_eq!(lights[1].diffuse, Rgba::new(i, i * 0.5, i * 0.25, 1.0));
+    assert_eq!(lights[1].position, Vec4::new(-5.0, -5.0, 10.0, 1.0));
+    assert!(lights.iter().all(|l| l.ambient.truncate() == Vec3::ZERO));
+    // The fills, as the SPD's POV writer maps them: diffuse Kd·rgb, a white Phong highlight
+    // Ks with the exponent as given, reflectivity Ks, transmission T through the filter rgb.
     let materials: Vec<&Material> = calls
         .iter()
         .filter_map(|c| {
@@ -68,18 +74,21 @@ fn every_entity_makes_the_calls_a_user_would() {
         .collect();
     assert_eq!(materials.len(), 2);
     assert_eq!(materials[0].diffuse, Rgba::new(0.8, 0.0, 0.0, 1.0));
+    assert_eq!(materials[0].specular, Rgba::new(0.2, 0.2, 0.2, 1.0));
     assert_eq!(
         (materials[0].reflectivity, materials[0].shininess),
         (0.2, 20.0)
     );
-    assert!((materials[0].ambient.x - i).abs() < 1e-12);
+    assert_eq!(materials[0].specular_model, SpecularModel::Phong);
+    assert_eq!(materials[0].ambient.truncate(), Vec3::ZERO);
     assert_eq!(
         (
             materials[1].transmission,
             materials[1].refraction_index,
-            materials[1].shininess
+            materials[1].shininess,
+            materials[1].filter
         ),
-        (0.5, 1.5, 128.0)
+        (0.5, 1.5, 100000.0, v(0.0, 1.0, 0.0))
     );
     assert!(calls.contains(&Call::Sphere(v(0.0, 0.0, 1.0), 1.0)));
     assert!(calls.contains(&Call::Cone(v(0.0, 0.0, -1.0), 0.5, v(0.0, 0.0, 0.0), 0.25)));

@@ -79,11 +79,16 @@ fn faces_indices_materials_and_smoothing() {
         "Tr alone gives d = 1 - Tr"
     );
     assert_eq!(glass.emission.x, 0.05);
+    assert_eq!(
+        glass.filter,
+        Vec3::new(0.5, 1.0, 0.25),
+        "Tf is the filter colour"
+    );
     assert_eq!(*ms[1], Material::default());
     assert_eq!(
         (red.shininess, red.diffuse.w, red.ambient.x),
-        (128.0, 0.5, 0.1),
-        "Ns clamped; d wins over Tr"
+        (500.0, 0.5, 0.1),
+        "Ns as given; d wins over Tr"
     );
     assert_eq!(
         red.specular.truncate(),

@@ -7,8 +7,11 @@
 //!
 //! - The viewer is the reversed ray direction, for primary and secondary rays alike (a local
 //!   viewer; GL's default infinite viewer makes no sense for reflected rays).
-//! - Shadow rays pass through transmitting surfaces, multiplying by `t` at each crossing; the
-//!   ambient terms are never shadowed.
+//! - The highlight is the material's [`SpecularModel`]: GL's Blinn–Phong `(N·H)^s` by
+//!   default, or Phong's `(R·V)^s`; it is not scaled by `1 - t` (highlights stay on glass).
+//! - The transmitted ray is weighted by `t · filter` per colour channel, and shadow rays pass
+//!   through transmitting surfaces, multiplying by `t · filter` at each crossing (POV-Ray's
+//!   `filter`); the ambient terms are never shadowed.
 //! - Total internal reflection sends the transmitted share to the reflected ray. With the
 //!   material's `fresnel` flag the split is exact dielectric Fresnel: `(r + t F)` reflected,
 //!   `t (1 - F)` transmitted.
@@ -17,7 +20,7 @@
 //! - Secondary rays start off the surface by [`OFFSET_RELATIVE`] times the hit's magnitude, so
 //!   there is no acne at any scale.
 
-use crate::material::Material;
+use crate::material::{Material, SpecularModel};
 use crate::math::{Ray, Real, Rgba, Vec3, OFFSET_RELATIVE};
 use crate::scene::Scene;
 
@@ -140,10 +143,13 @@ impl<'a> Tracer<'a> {
                 color += c.truncate() * r;
             }
             if let Some(dir) = refracted {
-                if tr > 0.0 && weight * tr >= self.cutoff {
+                // Per channel: the filter colour tints what is seen through the surface.
+                let tint = m.filter * tr;
+                let w = tint.max_element();
+                if w > 0.0 && weight * w >= self.cutoff {
                     self.counts.secondary += 1;
-                    let c = self.trace(&Ray::new(p - n * eps, dir), depth + 1, weight * tr);
-                    color += c.truncate() * tr;
+                    let c = self.trace(&Ray::new(p - n * eps, dir), depth + 1, weight * w);
+                    color += c.truncate() * tint;
                 }
             }
         }
@@ -173,16 +179,19 @@ impl<'a> Tracer<'a> {
                 dist
             };
             let shadow = self.scene.transmittance(&Ray::new(origin, l), 0.0, reach);
-            if shadow == 0.0 {
+            if shadow == Vec3::ZERO {
                 continue;
             }
-            let f = factor * shadow;
-            ambient_diffuse += m.diffuse.truncate() * light.diffuse.truncate() * (ndl * f);
-            let h = (l + view).normalize_or_zero();
-            let ndh = ns.dot(h);
-            if ndh > 0.0 {
-                specular +=
-                    m.specular.truncate() * light.specular.truncate() * (ndh.powf(m.shininess) * f);
+            let f = shadow * factor;
+            ambient_diffuse += m.diffuse.truncate() * light.diffuse.truncate() * (f * ndl);
+            let cosine = match m.specular_model {
+                SpecularModel::BlinnPhong => ns.dot((l + view).normalize_or_zero()),
+                SpecularModel::Phong => reflect(-l, ns).dot(view),
+            };
+            if cosine > 0.0 {
+                specular += m.specular.truncate()
+                    * light.specular.truncate()
+                    * (f * cosine.powf(m.shininess));
             }
         }
         m.emission.truncate() + ambient_diffuse * (1.0 - m.transmission) + specular

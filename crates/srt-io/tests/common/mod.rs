@@ -2,6 +2,7 @@
 #![allow(dead_code)]
 
 use srt_api::{ApiResult, SceneSink};
+use srt_core::light::Light;
 use srt_core::material::Material;
 use srt_core::math::{Real, Rgba, Vec3, Vec4};
 use srt_core::shape::TriangleAttributes;
@@ -22,6 +23,7 @@ pub enum Call {
     LightDiffuse(Rgba),
     LightSpecular(Rgba),
     LightPosition(Vec4),
+    AddLight(Light),
     Material(Material),
     Sphere(Vec3, Real),
     Polygon(Vec<Vec3>),
@@ -85,6 +87,10 @@ impl SceneSink for Recorder {
     }
     fn light_position(&mut self, p: Vec4) -> ApiResult {
         self.0.push(Call::LightPosition(p));
+        Ok(())
+    }
+    fn add_light(&mut self, l: Light) -> ApiResult {
+        self.0.push(Call::AddLight(l));
         Ok(())
     }
     fn set_material(&mut self, m: Material) -> ApiResult {

@@ -263,3 +263,135 @@ proptest! {
         }
     }
 }
+
+/// A view from `from` at `at` with `up`, `angle` and `hither`, at 9×9 (an odd size, so the
+/// centre pixel's ray is the view direction), a light above and a red sphere at the target.
+fn scene_with_view(from: &str, at: &str, up: &str, angle: &str, hither: &str) -> String {
+    format!(
+        "v\nfrom {from}\nat {at}\nup {up}\nangle {angle}\nhither {hither}\nresolution 9 9\n\
+         l 0 0 10\nf 1 0 0 1 0 0 0 0\ns 0 0 0 1\n"
+    )
+}
+
+#[test]
+fn hither_zero_or_negative_means_no_near_clipping() {
+    // A small sphere 0.05 in front of the eye: a near plane of 1 clips it, none does not.
+    let text = |hither: &str| {
+        format!(
+            "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither {hither}\nresolution 9 9\n\
+             l 0 0 10\nf 1 0 0 1 0 0 0 0\ns 0 0 4.9 0.05\n"
+        )
+    };
+    let centre = |hither: &str| {
+        let mut ctx = Context::default();
+        srt_io::load_nff("h.nff", &text(hither), Default::default(), &mut ctx).unwrap();
+        ctx.end_scene().unwrap();
+        ctx.render().unwrap().image.pixel(4, 4)
+    };
+    assert_eq!(centre("1")[0], 0.0, "hither 1 clips the sphere");
+    for hither in ["0", "-1"] {
+        let c = centre(hither);
+        assert!(c[0] > 0.5 && c[1] == 0.0, "hither {hither}: {c:?}");
+        let mut rec = Recorder::default();
+        srt_io::load_nff("h.nff", &text(hither), Default::default(), &mut rec).unwrap();
+        let Call::Perspective(_, _, near) = rec.0[1] else {
+            panic!("{:?}", rec.0[1])
+        };
+        assert_eq!(near, 5.0 * Real::EPSILON.cbrt(), "hither {hither}");
+    }
+}
+
+#[test]
+fn files_may_have_more_lights_than_the_numbered_ones() {
+    let n = srt_api::MAX_LIGHTS + 8;
+    let mut text =
+        String::from("v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 9 9\n");
+    let lights: Vec<Vec3> = (0..n).map(|i| v(i as Real * 0.25, 0.0, 10.0)).collect();
+    for l in &lights {
+        text += &format!("l {} {} {}\n", l.x, l.y, l.z);
+    }
+    text += "f 1 1 1 0.01 0 0 0 0\np 4\n-10 -10 0\n10 -10 0\n10 10 0\n-10 10 0\n";
+    let mut ctx = Context::default();
+    let report = srt_io::load_nff("many.nff", &text, Default::default(), &mut ctx).unwrap();
+    assert_eq!(report.lights, n);
+    let scene = ctx.end_scene().unwrap();
+    assert_eq!(
+        scene.parts().lights.len(),
+        n,
+        "every light of the file, none other"
+    );
+    // The centre pixel sees the origin of the plane z = 0: Kd · Σ (N·L) / sqrt(n).
+    let expected: Real = lights
+        .iter()
+        .map(|l| 0.01 * l.normalize().z / (n as Real).sqrt())
+        .sum();
+    let got = ctx.render().unwrap().image.pixel(4, 4)[0] as Real;
+    assert!((got - expected).abs() < 1e-5, "{got} vs {expected}");
+}
+
+#[test]
+fn views_the_renderer_cannot_use_are_errors_at_the_value() {
+    let cases = [
+        // (from, at, up, angle, hither), the location, a word of the message
+        (
+            ("1e30 0 5", "0 0 0", "0 1 0", "45", "1"),
+            "2:",
+            "'from' and 'at'",
+        ),
+        (("0 0 5", "0 0 0", "0 1 0", "1e-320", "1"), "5:", "angle"),
+        (("0 0 5", "0 0 0", "0 1 0", "1e-300", "1"), "5:", "angle"),
+        (("0 0 5", "0 0 0", "0 1 0", "45", "1e308"), "6:", "hither"),
+        (("0 0 5", "0 0 0", "0 1 0", "45", "1e-320"), "6:", "hither"),
+        (
+            ("0 0 5", "0 0 5", "0 1 0", "45", "1"),
+            "3:",
+            "'at' equals 'from'",
+        ),
+        (
+            ("1e300 1e300 1e300", "0 0 0", "0 0 1", "45", "1"),
+            "3:",
+            "'at' equals",
+        ),
+        (("0 0 5", "0 0 0", "0 1e300 0", "45", "1"), "4:", "'up'"),
+        (("0 0 5", "0 0 0", "0 0 1", "45", "1"), "4:", "'up'"),
+    ];
+    for ((from, at, up, angle, hither), loc, word) in cases {
+        let text = scene_with_view(from, at, up, angle, hither);
+        let mut ctx = Context::default();
+        let e = match srt_io::load_nff("bad.nff", &text, Default::default(), &mut ctx) {
+            Ok(_) => panic!("from {from} at {at} up {up} angle {angle} hither {hither} loads"),
+            Err(e) => e.to_string(),
+        };
+        assert!(
+            e.starts_with(&format!("bad.nff:{loc}")) && e.contains(word),
+            "from {from} at {at} up {up} angle {angle} hither {hither}:\n{e}"
+        );
+    }
+    // The ordinary view next to them loads and renders.
+    let text = scene_with_view("0 0 5", "0 0 0", "0 1 0", "45", "1");
+    let mut ctx = Context::default();
+    srt_io::load_nff("good.nff", &text, Default::default(), &mut ctx).unwrap();
+    ctx.end_scene().unwrap();
+    assert!(ctx.render().unwrap().image.pixel(4, 4)[0] > 0.5);
+}
+
+#[test]
+fn numbers_beyond_the_precision_are_errors() {
+    let view = scene_with_view("0 0 5", "0 0 0", "0 1 0", "45", "1");
+    let text = format!("{view}s 0 0 0 1e39\n");
+    let r = srt_io::load_nff(
+        "big.nff",
+        &text,
+        Default::default(),
+        &mut Context::default(),
+    );
+    if cfg!(feature = "single") {
+        let e = r.unwrap_err().to_string();
+        assert!(
+            e.starts_with("big.nff:11:9: the sphere radius 1e39 is too large for SRT's precision"),
+            "{e}"
+        );
+    } else {
+        assert!(r.is_ok(), "1e39 is an f64");
+    }
+}

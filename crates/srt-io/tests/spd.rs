@@ -1,6 +1,7 @@
 //! The five SPD scenes against the SPD's own reference images: the same coverage (background
-//! versus objects) within 4% of the pixels. Reads ../shared/data/spd; skips with a message
-//! when it is absent (a user's clone has no ../shared).
+//! versus objects) within 4% of the pixels, and the same picture within an RMSE bound per
+//! scene. Reads ../shared/data/spd; skips with a message when it is absent (a user's clone has
+//! no ../shared).
 //!
 //! Coverage here is geometric, not a colour guess: a pixel is covered when its centre ray
 //! reaches an opaque object, directly or through glass along the refracted path (the reference
@@ -8,13 +9,31 @@
 //! covered when it is not the background colour. A diff image is written to target/tmp for
 //! every scene. The budget is 4%: mount's glass spheres differ on about 3% (their rims, where
 //! the reference shows reflections at grazing angles, as a Fresnel term would, and SRT's
-//! straight refraction sees the sky); the other scenes on under 2%.
+//! straight refraction sees the sky); the others on 0 to 2% (balls 0.00, gears 1.51, teapot
+//! 0.33, tetra 2.04 with the edge-to-edge view angle).
 
 use srt_api::Context;
 use srt_core::math::{Ray, Real, OFFSET_RELATIVE};
 use srt_core::render::{reflect, refract};
 use srt_core::scene::Scene;
 use std::path::PathBuf;
+
+/// The reference image as 8-bit RGB, with its size.
+fn reference(dir: &std::path::Path, name: &str) -> (Vec<u8>, u32, u32) {
+    let decoder = png::Decoder::new(std::io::BufReader::new(
+        std::fs::File::open(dir.join(format!("{name}.reference.png"))).unwrap(),
+    ));
+    let mut reader = decoder.read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let channels = info.color_type.samples();
+    assert!(channels >= 3 && info.bit_depth == png::BitDepth::Eight);
+    let rgb = buf[..info.buffer_size()]
+        .chunks(channels)
+        .flat_map(|p| [p[0], p[1], p[2]])
+        .collect();
+    (rgb, info.width, info.height)
+}
 
 fn spd_dir() -> Option<PathBuf> {
     let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/spd");
@@ -63,18 +82,13 @@ fn spd_scenes_cover_what_the_reference_images_cover() {
         let report = srt_io::load_nff(name, &text, Default::default(), &mut ctx).unwrap();
         let scene = ctx.end_scene().unwrap();
         let (w, h) = report.size;
-        let decoder = png::Decoder::new(std::io::BufReader::new(
-            std::fs::File::open(dir.join(format!("{name}.reference.png"))).unwrap(),
-        ));
-        let mut reader = decoder.read_info().unwrap();
-        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
-        let info = reader.next_frame(&mut buf).unwrap();
+        let (buf, rw, rh) = reference(&dir, name);
         assert_eq!(
-            (info.width, info.height),
+            (rw, rh),
             (w, h),
             "{name}: the reference is the scene's resolution"
         );
-        let channels = info.color_type.samples();
+        let channels = 3;
         let bg = scene.parts().background;
         let bg8 = [bg.x, bg.y, bg.z].map(|v| (v * 255.0).round() as i32);
         let rays = scene.camera().ray_generator(w, h).unwrap();
@@ -113,4 +127,65 @@ fn spd_scenes_cover_what_the_reference_images_cover() {
             diff_path.display()
         );
     }
+}
+
+/// The root-mean-square difference of two 8-bit RGB images, on a 0..1 scale (ImageMagick's
+/// `compare -metric RMSE`, normalised).
+fn rmse(a: &[u8], b: &[u8]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    let sum: f64 = a
+        .iter()
+        .zip(b)
+        .map(|(&x, &y)| ((x as f64 - y as f64) / 255.0).powi(2))
+        .sum();
+    (sum / a.len() as f64).sqrt()
+}
+
+/// `srt render X.nff` without super sampling against the SPD's reference image of X, which
+/// POV-Ray rendered from the SPD generators' own POV output. The bounds are those of the issue
+/// "NFF as the SPD draws it", a little above what SRT measures (0.140, 0.087, 0.039, 0.027,
+/// 0.064); POV-Ray 3.7 on the SPD's POV files, also without anti-aliasing, is at 0.085, 0.064,
+/// 0.039, 0.028 and 0.064. Before the SPD's mapping (the readme's light intensity, ambient,
+/// Blinn highlights, untinted glass) SRT was at 0.223, 0.200, 0.154, 0.131 and 0.096. What
+/// remains on balls and gears is what NFF does not carry (the balls floor's ambient, the gears
+/// floor's highlight weight).
+#[test]
+fn spd_scenes_look_like_the_reference_images() {
+    let Some(dir) = spd_dir() else {
+        eprintln!("skipping the SPD reference images: ../shared/data/spd is not here");
+        return;
+    };
+    let bounds = [
+        ("balls", 0.15),
+        ("gears", 0.10),
+        ("mount", 0.05),
+        ("teapot", 0.035),
+        ("tetra", 0.07),
+    ];
+    let mut failures = Vec::new();
+    for (name, bound) in bounds {
+        let text = std::fs::read_to_string(dir.join(format!("{name}.nff"))).unwrap();
+        let mut ctx = Context::default();
+        srt_io::load_nff(name, &text, Default::default(), &mut ctx).unwrap();
+        ctx.end_scene().unwrap();
+        let image = ctx.render().unwrap().image;
+        let ours: Vec<u8> = image
+            .to_rgba8(false)
+            .chunks(4)
+            .flat_map(|p| [p[0], p[1], p[2]])
+            .collect();
+        let (theirs, w, h) = reference(&dir, name);
+        assert_eq!((image.width(), image.height()), (w, h), "{name}");
+        let e = rmse(&ours, &theirs);
+        eprintln!("{name}: RMSE {e:.4} against the reference (at most {bound})");
+        if e > bound {
+            let path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(format!("spd-{name}.png"));
+            image.write_png(&path, Default::default()).unwrap();
+            failures.push(format!(
+                "{name}: {e:.4} > {bound} (image: {})",
+                path.display()
+            ));
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
 }

@@ -42,7 +42,7 @@
 //! - **`hither`** is the near clipping distance. `hither 0` or a negative one, which SPD
 //!   generators and exporters write, means no near clipping: SRT then starts camera rays a
 //!   negligible distance from the eye (6e-6 of the eye–target distance; 5e-3 with the
-//!   `single` feature).
+//!   `single` feature), which is also the least hither it uses.
 //! - **Any number of lights:** they are added with [`SceneSink::add_light`], not as GL's
 //!   numbered lights, so [`MAX_LIGHTS`] does not limit a file.
 //! - Surfaces are shaded from both sides (SRT always faces the normal to the viewer).
@@ -50,9 +50,12 @@
 //!   planar within SRT's tolerance, is triangulated by ear clipping (faster to trace);
 //!   `pp` polygons of more than three vertices become a fan of smooth triangles.
 //! - Degenerate entities (zero radius, zero-area polygons) are skipped with a warning.
-//! - A view SRT cannot make camera rays for (a number too large or too small for its
-//!   precision, such as `from 1e30` or `angle 1e-320`) is an error at the value to blame, as
-//!   is a number that does not fit SRT's `Real` (with the `single` feature).
+//! - A view SRT cannot make camera rays for is an error at the value to blame, never a
+//!   refusal by the renderer after a successful load: `angle 1e-320`, `hither 1e308`, an
+//!   `up` along the view, `from` and `at` too close or too far apart for the precision. The
+//!   loader makes the camera the renderer will make and checks its rays. (`from 1e30`
+//!   renders, since the near plane is kept where the precision resolves it.) A number that
+//!   does not fit SRT's `Real` (with the `single` feature, `1e39`) is an error at the number.
 //! - The other format called NFF (Sense8's WorldToolKit format, which starts with `nff`) is
 //!   recognised and refused by name.
 
@@ -186,11 +189,8 @@ fn lens_and_pose(
     let (angle_tok, angle) = view.angle;
     let (hither_tok, hither) = view.hither;
     let distance = (view.at.1 - view.from.1).length();
-    let near = if hither > 0.0 {
-        hither
-    } else {
-        distance * no_hither()
-    };
+    // A hither nearer than "none" is none (and keeps the lens computable).
+    let near = hither.max(distance * no_hither());
     // The pose, made by the API's own look_at.
     let mut probe =
         Context::with_size(size.0, size.1).map_err(|e| LoadError::refused(file, "size", e))?;
@@ -198,7 +198,7 @@ fn lens_and_pose(
         let (tok, what) = if !(distance > 0.0) || !distance.is_finite() {
             (
                 &view.at.0,
-                "'at' equals 'from', or their distance is out of SRT's range",
+                "'at' equals 'from', or their distance is too large or too small for SRT's precision",
             )
         } else {
             (
@@ -221,7 +221,7 @@ fn lens_and_pose(
         return Ok((angle, near));
     }
     // Find the part to blame: the pose with a plain lens, then the angle with a plain near.
-    let plain_near = (distance * 0.5).min(1.0);
+    let plain_near = (distance * 0.5).min(1.0).max(distance * no_hither());
     let (tok, message) = if !camera_works(&camera(45.0, plain_near), size) {
         (
             &view.from.0,
@@ -239,7 +239,7 @@ fn lens_and_pose(
         (
             &hither_tok,
             format!(
-                "hither {} is too large or too small for SRT's precision here",
+                "hither {} is too large for SRT's precision here",
                 shown(hither as f64)
             ),
         )

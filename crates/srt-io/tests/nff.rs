@@ -289,7 +289,8 @@ fn hither_zero_or_negative_means_no_near_clipping() {
         ctx.render().unwrap().image.pixel(4, 4)
     };
     assert_eq!(centre("1")[0], 0.0, "hither 1 clips the sphere");
-    for hither in ["0", "-1"] {
+    // A hither nearer than none is none: 1e-320 would make the lens singular.
+    for hither in ["0", "-1", "1e-320"] {
         let c = centre(hither);
         assert!(c[0] > 0.5 && c[1] == 0.0, "hither {hither}: {c:?}");
         let mut rec = Recorder::default();
@@ -329,45 +330,78 @@ fn files_may_have_more_lights_than_the_numbered_ones() {
     assert!((got - expected).abs() < 1e-5, "{got} vs {expected}");
 }
 
+/// Loads `text` and renders it: `Err` with the loader's message, or `Ok` once a render with
+/// finite pixels succeeded. Panics when the renderer refuses what the loader accepted.
+fn load_and_render(text: &str) -> Result<(), String> {
+    let mut ctx = Context::default();
+    srt_io::load_nff("bad.nff", text, Default::default(), &mut ctx).map_err(|e| e.to_string())?;
+    ctx.end_scene().unwrap();
+    let out = ctx
+        .render()
+        .expect("the renderer takes what the loader accepts");
+    assert!(out.image.pixels().iter().flatten().all(|v| v.is_finite()));
+    Ok(())
+}
+
 #[test]
 fn views_the_renderer_cannot_use_are_errors_at_the_value() {
     let cases = [
-        // (from, at, up, angle, hither), the location, a word of the message
-        (
-            ("1e30 0 5", "0 0 0", "0 1 0", "45", "1"),
-            "2:",
-            "'from' and 'at'",
-        ),
-        (("0 0 5", "0 0 0", "0 1 0", "1e-320", "1"), "5:", "angle"),
-        (("0 0 5", "0 0 0", "0 1 0", "1e-300", "1"), "5:", "angle"),
-        (("0 0 5", "0 0 0", "0 1 0", "45", "1e308"), "6:", "hither"),
-        (("0 0 5", "0 0 0", "0 1 0", "45", "1e-320"), "6:", "hither"),
+        // (from, at, up, angle, hither), the line to blame, a word of the message
+        (("0 0 5", "0 0 0", "0 1 0", "1e-320", "1"), 5, "angle"),
+        (("0 0 5", "0 0 0", "0 1 0", "45", "1e308"), 6, "hither"),
         (
             ("0 0 5", "0 0 5", "0 1 0", "45", "1"),
-            "3:",
+            3,
             "'at' equals 'from'",
         ),
-        (
-            ("1e300 1e300 1e300", "0 0 0", "0 0 1", "45", "1"),
-            "3:",
-            "'at' equals",
-        ),
-        (("0 0 5", "0 0 0", "0 1e300 0", "45", "1"), "4:", "'up'"),
-        (("0 0 5", "0 0 0", "0 0 1", "45", "1"), "4:", "'up'"),
+        (("1e200 0 5", "0 0 0", "0 1 0", "45", "1"), 0, "large"),
+        (("0 0 5", "0 0 0", "0 1e300 0", "45", "1"), 4, "up"),
+        (("0 0 5", "0 0 0", "0 0 1", "45", "1"), 4, "'up'"),
     ];
-    for ((from, at, up, angle, hither), loc, word) in cases {
+    for ((from, at, up, angle, hither), line, word) in cases {
         let text = scene_with_view(from, at, up, angle, hither);
-        let mut ctx = Context::default();
-        let e = match srt_io::load_nff("bad.nff", &text, Default::default(), &mut ctx) {
-            Ok(_) => panic!("from {from} at {at} up {up} angle {angle} hither {hither} loads"),
-            Err(e) => e.to_string(),
+        let what = format!("from {from} at {at} up {up} angle {angle} hither {hither}");
+        let e = load_and_render(&text).expect_err(&what);
+        // 1e200 is too large for f32 at 'from', and its distance too large for f64 at 'at'.
+        let line = if line == 0 {
+            if cfg!(feature = "single") {
+                2
+            } else {
+                3
+            }
+        } else {
+            line
         };
         assert!(
-            e.starts_with(&format!("bad.nff:{loc}")) && e.contains(word),
-            "from {from} at {at} up {up} angle {angle} hither {hither}:\n{e}"
+            e.starts_with(&format!("bad.nff:{line}:")) && e.contains(word),
+            "{what}:\n{e}"
         );
     }
-    // The ordinary view next to them loads and renders.
+    // Views at the edge of the range either load and render or fail with a location; the
+    // renderer never refuses what the loader accepted (`from 1e30` renders: the near plane
+    // is kept at a distance the precision can resolve).
+    let edges = [
+        ("1e30 0 5", "0 0 0", "0 1 0", "45", "1"),
+        ("1e30 0 5", "1e30 0 0", "0 1 0", "45", "1"),
+        ("0 0 5", "1e30 0 0", "0 1 0", "45", "1"),
+        ("1e300 1e300 1e300", "0 0 0", "0 0 1", "45", "1"),
+        ("0 0 1e-300", "0 0 0", "0 1 0", "45", "1"),
+        ("0 0 5", "0 0 0", "0 1 0", "1e-300", "1"),
+        ("0 0 5", "0 0 0", "0 1 0", "179.999999", "1"),
+        ("0 0 5", "0 0 0", "0 1 0", "45", "1e200"),
+        ("0 0 5", "0 0 0", "0 1 0", "45", "1e-320"),
+        ("0 0 5", "0 0 0", "1e-300 1 0", "45", "1"),
+    ];
+    for (from, at, up, angle, hither) in edges {
+        let text = scene_with_view(from, at, up, angle, hither);
+        if let Err(e) = load_and_render(&text) {
+            assert!(
+                e.starts_with("bad.nff:") && !e.starts_with("bad.nff:1:1"),
+                "{e}"
+            );
+        }
+    }
+    // The ordinary view next to them loads and renders the sphere.
     let text = scene_with_view("0 0 5", "0 0 0", "0 1 0", "45", "1");
     let mut ctx = Context::default();
     srt_io::load_nff("good.nff", &text, Default::default(), &mut ctx).unwrap();

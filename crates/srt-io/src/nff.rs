@@ -14,16 +14,18 @@
 //!   colour when one is given, and no ambient part. The POV writer gives every light that
 //!   colour (0.57735 for three lights). The SPD readme's suggestion of `sqrt(n)/(2n)` is not
 //!   what the reference images show, and NFF itself has no intensity.
-//! - **No ambient:** the scene ambient is 0. The POV writer writes `ambient 0` for NFF
-//!   materials, and NFF has no ambient value.
+//! - **No ambient:** the scene ambient is 0. NFF has no ambient value, and the POV output
+//!   says `ambient 0` for every material of the five SPD scenes but one (the balls floor's
+//!   0.2, which NFF cannot carry).
 //! - **`f r g b Kd Ks Shine T ior`**, as the POV writer maps it:
 //!   - diffuse `Kd · rgb · (N·L)` (POV's `diffuse Kd` on the pigment `rgb`), scaled by
 //!     `1 − T` as every transmitting SRT surface is;
 //!   - highlight `Ks · (R·L)^Shine` in white: Phong's, with the light mirrored about the
 //!     normal against the view direction, not GL's half vector (POV's `phong Ks phong_size
-//!     Shine`). It is not scaled by `1 − T`. Shine is used as given, without GL's limit of
-//!     128: the SPD's generators derive it from a highlight half-angle and write 100000 for
-//!     "no highlight";
+//!     Shine`; the gears floor and mount's glass have another highlight weight in the POV
+//!     output, 0.3 and 0.4 against Ks 0.6 and 0.1, which NFF cannot carry). It is not scaled
+//!     by `1 − T`. Shine is used as given, without GL's limit of 128: the SPD's generators
+//!     derive it from a highlight half-angle and write 100000 for "no highlight";
 //!   - reflection weight `Ks`, with no Fresnel term (POV's `reflection Ks`; NFF.TXT's Ks is
 //!     also Whitted's reflection coefficient);
 //!   - transmission `T` through the filter colour `rgb`: the refracted ray is weighted

@@ -1,5 +1,5 @@
-use crate::predicates::cast_ring;
-use crate::{CastInput, Hit2, RayCast2, ShapeError};
+use crate::ring::{cast_ring, Ring};
+use crate::{in_range2, CastInput, Hit2, RayCast2, ShapeError};
 use glam::DVec2;
 
 /// An axis-aligned box, traced as the counter-clockwise polygon of its corners, so it follows
@@ -19,10 +19,14 @@ const NORMALS: [DVec2; 4] = [
 ];
 
 impl Aabb {
-    /// The box between two corners; fails when it is empty in either axis or not finite.
+    /// The box between two corners; fails when it is empty in either axis, not finite, or
+    /// outside the supported range ([`crate::in_range`]).
     pub fn new(min: DVec2, max: DVec2) -> Result<Self, ShapeError> {
         if !min.is_finite() || !max.is_finite() {
             return Err(ShapeError::NotFinite);
+        }
+        if !in_range2(min) || !in_range2(max) {
+            return Err(ShapeError::OutOfRange);
         }
         if !(max.x > min.x && max.y > min.y) {
             return Err(ShapeError::ZeroArea);
@@ -52,7 +56,13 @@ impl Aabb {
 
 impl RayCast2 for Aabb {
     fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
-        cast_ring(&self.corners(), &NORMALS, input, crossings)
+        let ring = Ring {
+            vertices: &self.corners(),
+            normals: &NORMALS,
+            turns: &[1; 4],
+            counter_clockwise: true,
+        };
+        cast_ring(&ring, input, crossings)
     }
 }
 

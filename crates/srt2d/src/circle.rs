@@ -1,4 +1,4 @@
-use crate::{CastInput, Hit2, Inside, RayCast2, ShapeError};
+use crate::{in_range, in_range2, CastInput, Hit2, Inside, RayCast2, ShapeError};
 use glam::DVec2;
 
 /// A circle (a disc when solid).
@@ -12,10 +12,14 @@ pub struct Circle {
 }
 
 impl Circle {
-    /// A circle; fails for a radius that is not positive and finite, or a non-finite centre.
+    /// A circle; fails for a radius that is not positive and finite, a non-finite centre, or
+    /// either outside the supported range ([`crate::in_range`]).
     pub fn new(center: DVec2, radius: f64) -> Result<Self, ShapeError> {
         if !center.is_finite() || !radius.is_finite() {
             return Err(ShapeError::NotFinite);
+        }
+        if !in_range2(center) || !in_range(radius) {
+            return Err(ShapeError::OutOfRange);
         }
         if !(radius > 0.0) {
             return Err(ShapeError::ZeroArea);
@@ -51,7 +55,8 @@ impl RayCast2 for Circle {
             return None;
         }
         let c = (f.length() - r) * (f.length() + r);
-        let q = -(h + h.signum() * (a * disc).sqrt());
+        // sqrt(a) sqrt(disc), not sqrt(a disc), which overflows in the upper range.
+        let q = -(h + h.signum() * (a.sqrt() * disc.sqrt()));
         let (t0, t1) = if q == 0.0 {
             (0.0, 0.0)
         } else {
@@ -62,7 +67,7 @@ impl RayCast2 for Circle {
             let point = ray.at(t);
             let n = (point - self.center).normalize();
             Hit2 {
-                t,
+                t: t + 0.0,
                 point,
                 normal: if inward { -n } else { n },
                 edge: None,

@@ -13,15 +13,26 @@
 //! ```
 //!
 //! The rules, which every shape follows and the tests check by name:
-//! - `t` is in units of `dir` and bounded by [`CastInput::t_max`] (infinite by default).
+//! - `t` is in units of `dir` and bounded by [`CastInput::t_max`] (infinite by default); a
+//!   contact at the origin has `t = +0.0`, never `-0.0`.
 //! - Touching counts: a ray that grazes a vertex or runs along an edge hits.
-//! - A ray collinear with an edge hits where it first reaches the edge (t = 0 if the origin lies
-//!   on it) with the normal of the edge it enters through; see [`Polygon`] for vertex rules.
+//! - Exact: which side of the ray's line each vertex lies on is the exact sign of
+//!   `dir × (vertex - origin)` (the point `origin + dir` is never formed, so full-mantissa
+//!   origins and directions far below an ulp of the origin are exact too); inside or outside,
+//!   hit or miss, which edge or vertex, and which normal follow from such exact signs alone.
+//!   `t` is within a few units of rounding of the exact value.
+//! - A ray collinear with an edge hits where it first reaches the edge; see [`Polygon`] for
+//!   the normal at vertices and along edges.
 //! - An origin inside a shape: [`Inside`] chooses between a hit at t = 0 (solid), the exit point
 //!   with the normal facing inward (hollow), or no hit (the classic method's answer).
-//! - For every hit from outside, the normal faces the ray (`normal · dir ≤ 0`).
-//! - Orientation decisions (which side of the ray a vertex is, inside or outside) use exact
-//!   predicates (`robust`), so answers do not change when the scene is scaled or moved.
+//! - Every contact's normal faces the ray (`normal · dir ≤ 0`, zero only for a ray along an
+//!   edge or tangent to a circle): the outward normal where the ray arrives from outside, the
+//!   inward one where it arrives from inside (an exit, or a re-entry's exit in a concave shape).
+//! - The supported range: every coordinate, radius and direction component is zero or has a
+//!   magnitude in [`MIN_MAGNITUDE`] ..= [`MAX_MAGNITUDE`] (2^-400 ≈ 3.9e-121 to 2^500 ≈
+//!   3.3e150). Shapes outside it are [`ShapeError::OutOfRange`]; a ray outside it fails
+//!   [`Ray2::validate`] with [`RayError::OutOfRange`] and hits nothing. Within it no
+//!   intermediate overflows or underflows, so the answers above hold for every ray.
 //! - Degenerate shapes (zero length, zero area, fewer than 3 vertices, NaN) are errors at
 //!   construction; a ray with a zero or non-finite direction hits nothing.
 #![forbid(unsafe_code)]
@@ -31,8 +42,10 @@
 
 mod aabb;
 mod circle;
+mod exact;
+mod line;
 mod polygon;
-mod predicates;
+mod ring;
 mod segment;
 mod world;
 
@@ -43,6 +56,47 @@ pub use segment::Segment;
 pub use world::{Control, Shape2, World};
 
 use glam::{DAffine2, DVec2};
+
+/// The smallest magnitude of a non-zero coordinate, radius or direction component: 2^-400.
+pub const MIN_MAGNITUDE: f64 = f64::from_bits((1023 - 400) << 52);
+
+/// The largest magnitude of a coordinate, radius or direction component: 2^500.
+pub const MAX_MAGNITUDE: f64 = f64::from_bits((1023 + 500) << 52);
+
+/// Whether `x` is in the supported range: zero, or a magnitude in
+/// [`MIN_MAGNITUDE`] ..= [`MAX_MAGNITUDE`]. NaN and infinities are not.
+pub fn in_range(x: f64) -> bool {
+    x == 0.0 || (x.abs() >= MIN_MAGNITUDE && x.abs() <= MAX_MAGNITUDE)
+}
+
+fn in_range2(p: DVec2) -> bool {
+    in_range(p.x) && in_range(p.y)
+}
+
+/// Why a ray can hit nothing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum RayError {
+    /// A coordinate of the origin or the direction is NaN or infinite.
+    NotFinite,
+    /// The direction is zero.
+    ZeroDirection,
+    /// A coordinate is outside the supported range (see [`in_range`]).
+    OutOfRange,
+}
+
+impl std::fmt::Display for RayError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            RayError::NotFinite => "a ray coordinate is not finite",
+            RayError::ZeroDirection => "the ray's direction is zero",
+            RayError::OutOfRange => {
+                "a ray coordinate is outside the supported range (0 or 2^-400 ..= 2^500)"
+            }
+        })
+    }
+}
+
+impl std::error::Error for RayError {}
 
 /// A ray `origin + t * dir`, `t >= 0`. `dir` need not be unit length.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -64,21 +118,38 @@ impl Ray2 {
         self.origin + self.dir * t
     }
 
-    /// A ray can hit something: finite origin and direction, direction not zero.
+    /// Whether the ray can hit something: finite origin and direction, direction not zero,
+    /// every coordinate in the supported range. Every cast of a ray that fails this returns
+    /// `None` and appends no crossings.
+    pub fn validate(&self) -> Result<(), RayError> {
+        if !self.origin.is_finite() || !self.dir.is_finite() {
+            Err(RayError::NotFinite)
+        } else if self.dir == DVec2::ZERO {
+            Err(RayError::ZeroDirection)
+        } else if !in_range2(self.origin) || !in_range2(self.dir) {
+            Err(RayError::OutOfRange)
+        } else {
+            Ok(())
+        }
+    }
+
+    /// `validate().is_ok()`.
     pub fn is_valid(&self) -> bool {
-        self.origin.is_finite() && self.dir.is_finite() && self.dir != DVec2::ZERO
+        self.validate().is_ok()
     }
 }
 
 /// What a cast reports: the first contact.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Hit2 {
-    /// The ray parameter of the contact, in units of `dir`.
+    /// The ray parameter of the contact, in units of `dir` (`+0.0` at the origin).
     pub t: f64,
-    /// The contact point, `origin + t * dir`.
+    /// The contact point: the vertex for a contact at a vertex, the origin at `t = 0`,
+    /// otherwise `origin + t * dir` as computed.
     pub point: DVec2,
-    /// The unit normal of the surface at the contact, facing the ray (outward for hits from
-    /// outside, inward for hollow exits); zero for a solid hit from inside.
+    /// The unit normal of the surface at the contact, facing the ray (`normal · dir ≤ 0`):
+    /// outward where the ray arrives from outside, inward where it arrives from inside;
+    /// zero for a solid hit from inside.
     pub normal: DVec2,
     /// The edge hit (edge `i` runs from vertex `i` to vertex `i + 1`; a box's edges are bottom,
     /// right, top, left; a segment is edge 0), or `None` for circles and solid inside hits.
@@ -144,6 +215,8 @@ pub enum ShapeError {
     ZeroArea,
     /// Two edges of a polygon cross or touch (it is not simple).
     SelfIntersecting,
+    /// A coordinate or radius is outside the supported range (see [`in_range`]).
+    OutOfRange,
 }
 
 impl std::fmt::Display for ShapeError {
@@ -154,6 +227,9 @@ impl std::fmt::Display for ShapeError {
             ShapeError::ZeroLength => "a segment or edge has zero length",
             ShapeError::ZeroArea => "the shape has zero area",
             ShapeError::SelfIntersecting => "the polygon's edges cross (it is not simple)",
+            ShapeError::OutOfRange => {
+                "a coordinate or radius is outside the supported range (0 or 2^-400 ..= 2^500)"
+            }
         })
     }
 }
@@ -163,9 +239,10 @@ impl std::error::Error for ShapeError {}
 /// Ray casting, with one required method and the rest provided (parry's `RayCast`).
 pub trait RayCast2 {
     /// The first contact for `input`. When `crossings` is given, every contact of the ray with
-    /// the boundary within `[0, t_max]` is appended to it in order of `t`: each edge crossing
-    /// once, each vertex on the ray once (a vertex the ray passes through is one crossing, not
-    /// two or none).
+    /// the boundary within `[0, t_max]` is appended to it in order of `t`, whatever
+    /// `input.inside` says: each edge crossing once, each vertex on the ray once (a vertex the
+    /// ray passes through is one crossing, not two or none), each with a normal facing the
+    /// ray.
     fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2>;
 
     /// The first contact of an infinite ray (solid shapes).
@@ -197,7 +274,14 @@ pub trait RayCast2 {
 
     /// The first contact with the shape placed by `transform` (any invertible affine map):
     /// the ray is taken into the shape's space, so `t` is unchanged; point and normal come
-    /// back to world space (the normal by the inverse transpose). `None` for a singular map.
+    /// back to world space (the normal by the inverse transpose). `None` for a singular map
+    /// or a ray that leaves the supported range in shape space.
+    ///
+    /// Under any map, non-uniform scale and shear included, the edge and normal are chosen in
+    /// shape space; the rule (see [`Polygon`]) uses only sides, inside/outside and the signs
+    /// of `normal · dir`, which affine maps preserve, so the choice is the one world space
+    /// would give for the same ray. Exactness is that of the ray as mapped into shape space
+    /// (rounded): a world ray exactly through a placed vertex may pass beside it there.
     fn cast_transformed(&self, transform: &DAffine2, input: &CastInput) -> Option<Hit2> {
         if transform.matrix2.determinant() == 0.0 || !transform.is_finite() {
             return None;

@@ -1,5 +1,6 @@
-use crate::predicates::{cast_ring, orient};
-use crate::{CastInput, Hit2, RayCast2, ShapeError};
+use crate::exact::orient;
+use crate::ring::{cast_ring, turns, Ring};
+use crate::{in_range2, CastInput, Hit2, RayCast2, ShapeError};
 use glam::DVec2;
 
 /// A simple polygon, convex or concave, in either winding (detected at construction; the
@@ -9,15 +10,24 @@ use glam::DVec2;
 /// - origin inside: [`crate::Inside`] decides (t = 0, the exit with an inward normal, or none);
 /// - origin on the boundary: a hit at t = 0 (touching counts);
 /// - a ray through a vertex is one crossing; grazing a vertex from outside hits it;
-/// - at a vertex the normal is that of the adjacent edge facing the ray most (smaller
-///   `normal · dir`); on a tie, the edge ending at the vertex;
+/// - the side of a normal: outward where the ray arrives from outside or along the boundary,
+///   inward where it arrives from inside (a concave shape's re-entry, seen from an inside
+///   origin, is outward again);
+/// - at a vertex, the normal is that of the adjacent edge whose normal (on that side) faces
+///   the ray strictly; when both do (the ray passes through the vertex), the edge ending at the
+///   vertex (edge `i - 1` at vertex `i`); when neither does, the edge lying along the ray;
 /// - a ray along an edge hits its nearer end, with the normal of the adjacent edge it enters
-///   through (t = 0 if the origin is on the edge);
+///   through; with the origin inside the edge, at t = 0, with that edge's outward normal
+///   whichever way the ray runs;
 /// - a ray parallel to an edge but off its line does not hit that edge.
+///
+/// These choices use exact signs only, so they do not change when the scene is scaled, moved
+/// or mapped by any affine map (see [`RayCast2::cast_transformed`]).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Polygon {
     vertices: Vec<DVec2>,
     normals: Vec<DVec2>,
+    turns: Vec<i8>,
     counter_clockwise: bool,
     min: DVec2,
     max: DVec2,
@@ -28,9 +38,10 @@ pub struct Polygon {
 pub const SIMPLICITY_CHECK_LIMIT: usize = 4096;
 
 impl Polygon {
-    /// A polygon through `vertices`. Fails for fewer than 3, non-finite ones, a zero-length
-    /// edge or zero area (relative to the polygon's size: 1e-12 of its extent, squared for
-    /// area), or crossing edges (checked up to [`SIMPLICITY_CHECK_LIMIT`] vertices, exactly).
+    /// A polygon through `vertices`. Fails for fewer than 3, non-finite ones, coordinates
+    /// outside the supported range ([`crate::in_range`]), a zero-length edge or zero area
+    /// (relative to the polygon's size: 1e-12 of its extent, squared for area), or crossing
+    /// edges (checked up to [`SIMPLICITY_CHECK_LIMIT`] vertices, exactly).
     pub fn new(vertices: &[DVec2]) -> Result<Self, ShapeError> {
         let n = vertices.len();
         if n < 3 {
@@ -39,20 +50,30 @@ impl Polygon {
         if !vertices.iter().all(|v| v.is_finite()) {
             return Err(ShapeError::NotFinite);
         }
+        if !vertices.iter().all(|&v| in_range2(v)) {
+            return Err(ShapeError::OutOfRange);
+        }
         let min = vertices
             .iter()
             .fold(DVec2::splat(f64::INFINITY), |m, &v| m.min(v));
         let max = vertices
             .iter()
             .fold(DVec2::splat(f64::NEG_INFINITY), |m, &v| m.max(v));
+        // Lengths and areas in units of a power of two near the extent, so that squares
+        // neither overflow nor underflow anywhere in the range.
         let size = (max - min).max_element();
-        let edge = |i: usize| vertices[(i + 1) % n] - vertices[i];
+        if size == 0.0 {
+            return Err(ShapeError::ZeroLength);
+        }
+        let unit = f64::from_bits(size.to_bits() & (0x7ff << 52));
+        let size = size / unit;
+        let edge = |i: usize| (vertices[(i + 1) % n] - vertices[i]) / unit;
         if (0..n).any(|i| !(edge(i).length() > 1e-12 * size)) {
             return Err(ShapeError::ZeroLength);
         }
         let origin = vertices[0];
         let twice_area: f64 = (1..n - 1)
-            .map(|i| (vertices[i] - origin).perp_dot(vertices[i + 1] - origin))
+            .map(|i| ((vertices[i] - origin) / unit).perp_dot((vertices[i + 1] - origin) / unit))
             .sum();
         if !(twice_area.abs() > 1e-12 * size * size) {
             return Err(ShapeError::ZeroArea);
@@ -60,7 +81,23 @@ impl Polygon {
         if n <= SIMPLICITY_CHECK_LIMIT && !is_simple(vertices) {
             return Err(ShapeError::SelfIntersecting);
         }
-        let counter_clockwise = twice_area > 0.0;
+        // The winding, exactly: the turn at the lowest-then-leftmost vertex, which is convex.
+        let lowest = (0..n)
+            .min_by(|&a, &b| {
+                let (p, q) = (vertices[a], vertices[b]);
+                p.y.total_cmp(&q.y).then(p.x.total_cmp(&q.x))
+            })
+            .unwrap_or(0);
+        let turn = orient(
+            vertices[(lowest + n - 1) % n],
+            vertices[lowest],
+            vertices[(lowest + 1) % n],
+        );
+        let counter_clockwise = if turn != 0 {
+            turn > 0
+        } else {
+            twice_area > 0.0
+        };
         let normals = (0..n)
             .map(|i| {
                 let e = edge(i).normalize();
@@ -75,6 +112,7 @@ impl Polygon {
         Ok(Self {
             vertices: vertices.to_vec(),
             normals,
+            turns: turns(vertices, counter_clockwise),
             counter_clockwise,
             min,
             max,
@@ -111,15 +149,13 @@ fn is_simple(v: &[DVec2]) -> bool {
     let meet = |a: DVec2, b: DVec2, c: DVec2, d: DVec2| {
         let (d1, d2) = (orient(a, b, c), orient(a, b, d));
         let (d3, d4) = (orient(c, d, a), orient(c, d, b));
-        if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
-            && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
-        {
+        if d1 * d2 < 0 && d3 * d4 < 0 {
             return true;
         }
-        (d1 == 0.0 && on_segment(a, b, c))
-            || (d2 == 0.0 && on_segment(a, b, d))
-            || (d3 == 0.0 && on_segment(c, d, a))
-            || (d4 == 0.0 && on_segment(c, d, b))
+        (d1 == 0 && on_segment(a, b, c))
+            || (d2 == 0 && on_segment(a, b, d))
+            || (d3 == 0 && on_segment(c, d, a))
+            || (d4 == 0 && on_segment(c, d, b))
     };
     for i in 0..n {
         let (a, b) = (v[i], v[(i + 1) % n]);
@@ -129,7 +165,7 @@ fn is_simple(v: &[DVec2]) -> bool {
             if adjacent {
                 // Neighbours share one vertex; they must not fold back over each other.
                 let (shared, p, q) = if j == i + 1 { (b, a, d) } else { (a, b, c) };
-                if orient(p, shared, q) == 0.0 && (p - shared).dot(q - shared) > 0.0 {
+                if orient(p, shared, q) == 0 && folds_back(p, shared, q) {
                     return false;
                 }
                 continue;
@@ -142,9 +178,26 @@ fn is_simple(v: &[DVec2]) -> bool {
     true
 }
 
+/// For collinear `p`, `shared`, `q`: whether `p` and `q` lie on the same side of `shared`
+/// (exact: coordinate comparisons along a line).
+fn folds_back(p: DVec2, shared: DVec2, q: DVec2) -> bool {
+    let sign = |x: f64| (x > 0.0) as i8 - (x < 0.0) as i8;
+    let along = |a: DVec2| {
+        let k = if (p - shared).x != 0.0 { 0 } else { 1 };
+        sign(a[k] - shared[k])
+    };
+    along(p) * along(q) > 0
+}
+
 impl RayCast2 for Polygon {
     fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
-        cast_ring(&self.vertices, &self.normals, input, crossings)
+        let ring = Ring {
+            vertices: &self.vertices,
+            normals: &self.normals,
+            turns: &self.turns,
+            counter_clockwise: self.counter_clockwise,
+        };
+        cast_ring(&ring, input, crossings)
     }
 }
 
@@ -332,11 +385,15 @@ mod tests {
                     .collect()
             })
             .collect();
+        // Scales by powers of two and offsets that keep every coordinate exact, so the rays
+        // still pass exactly through the vertices: the answers must be the same.
         for (scale, offset) in [
-            (1e-6, v(0.0, 0.0)),
-            (1e6, v(0.0, 0.0)),
+            (2f64.powi(-20), v(0.0, 0.0)),
+            (2f64.powi(20), v(0.0, 0.0)),
             (1.0, v(1e6, -3e6)),
-            (1e-3, v(12345.0, 0.5)),
+            (2f64.powi(-10), v(12345.0, 0.5)),
+            (2f64.powi(-380), v(0.0, 0.0)),
+            (2f64.powi(480), v(0.0, 0.0)),
         ] {
             let p: Vec<DVec2> = base.iter().map(|&q| q * scale + offset).collect();
             let poly = Polygon::new(&p).unwrap();

@@ -1,12 +1,14 @@
-use crate::predicates::Line;
-use crate::{CastInput, Hit2, RayCast2, ShapeError};
+use crate::line::RayLine;
+use crate::{in_range2, CastInput, Hit2, RayCast2, ShapeError};
 use glam::DVec2;
+use std::cmp::Ordering;
 
 /// A line segment from `a` to `b` (closed: its ends count).
 ///
 /// Edge cases, each tested by name:
 /// - the normal is the segment's right perpendicular `(d.y, -d.x)` of `d = b - a`, turned to
-///   face the ray; for a ray along the segment (no side to face) it is left unturned;
+///   face the ray (decided exactly); for a ray along the segment (no side to face) it is left
+///   unturned, whichever way the ray runs;
 /// - a ray along the segment hits its nearer end, or t = 0 if the origin lies on it;
 /// - a ray parallel to the segment but off its line misses;
 /// - an end that lies on the ray is a hit (touching counts).
@@ -18,11 +20,15 @@ pub struct Segment {
 }
 
 impl Segment {
-    /// The segment from `a` to `b`. Fails for non-finite ends, or ends closer than a few units
-    /// of rounding of their coordinates (a zero-length segment).
+    /// The segment from `a` to `b`. Fails for non-finite ends, ends outside the supported
+    /// range ([`crate::in_range`]), or ends closer than a few units of rounding of their
+    /// coordinates (a zero-length segment).
     pub fn new(a: DVec2, b: DVec2) -> Result<Self, ShapeError> {
         if !a.is_finite() || !b.is_finite() {
             return Err(ShapeError::NotFinite);
+        }
+        if !in_range2(a) || !in_range2(b) {
+            return Err(ShapeError::OutOfRange);
         }
         let d = b - a;
         let scale = a.abs().max(b.abs()).max_element();
@@ -52,17 +58,13 @@ impl Segment {
         self.normal
     }
 
-    fn hit(&self, input: &CastInput, t: f64, along: bool) -> Hit2 {
-        let ray = input.ray;
-        let facing = if !along && self.normal.dot(ray.dir) > 0.0 {
-            -self.normal
-        } else {
-            self.normal
-        };
+    /// A contact at `t` (at `point` when that is exact); `turn` when the right perpendicular
+    /// points along the ray (`dir × (b - a) > 0`, decided exactly).
+    fn hit(t: f64, point: DVec2, normal: DVec2, turn: bool) -> Hit2 {
         Hit2 {
-            t,
-            point: ray.at(t),
-            normal: facing,
+            t: t + 0.0,
+            point,
+            normal: if turn { -normal } else { normal },
             edge: Some(0),
         }
     }
@@ -74,32 +76,40 @@ impl RayCast2 for Segment {
         if !ray.is_valid() || !(input.t_max >= 0.0) {
             return None;
         }
-        let line = Line::new(ray.origin, ray.dir);
+        let line = RayLine::new(&ray);
         let (sa, sb) = (line.side(self.a), line.side(self.b));
-        let within = |t: f64| t >= 0.0 && t <= input.t_max;
+        let within = |h: &Hit2| h.t <= input.t_max;
         let mut found: [Option<Hit2>; 2] = [None, None];
-        if sa == 0.0 && sb == 0.0 {
+        if sa == 0 && sb == 0 {
             // Collinear: the ends in order, or the origin if it lies on the segment.
-            let (ta, tb) = (line.t_of(self.a), line.t_of(self.b));
-            let (near, far) = (ta.min(tb), ta.max(tb));
-            if far >= 0.0 {
-                let first = near.max(0.0);
-                if within(first) {
-                    found[0] = Some(self.hit(input, first, true));
-                }
-                if far > first && within(far) {
-                    found[1] = Some(self.hit(input, far, true));
+            let (near, far) = match line.order(self.a, self.b) {
+                Ordering::Greater => (self.b, self.a),
+                _ => (self.a, self.b),
+            };
+            if line.ahead(far) >= 0 {
+                let first = if line.ahead(near) >= 0 {
+                    Self::hit(line.t_on_line(near), near, self.normal, false)
+                } else {
+                    Self::hit(0.0, ray.origin, self.normal, false)
+                };
+                found[0] = Some(first).filter(within);
+                if line.ahead(near) >= 0 || line.ahead(far) > 0 {
+                    let second = Self::hit(line.t_on_line(far), far, self.normal, false);
+                    found[1] = Some(second).filter(within);
                 }
             }
-        } else if sa == 0.0 || sb == 0.0 {
-            let t = line.t_of(if sa == 0.0 { self.a } else { self.b });
-            if within(t) {
-                found[0] = Some(self.hit(input, t, false));
+        } else if sa == 0 || sb == 0 {
+            let end = if sa == 0 { self.a } else { self.b };
+            if line.ahead(end) >= 0 {
+                // dir × (b - a) has the sign of sb - sa.
+                let turn = if sa == 0 { sb > 0 } else { sa < 0 };
+                found[0] =
+                    Some(Self::hit(line.t_on_line(end), end, self.normal, turn)).filter(within);
             }
-        } else if (sa > 0.0) != (sb > 0.0) {
-            let t = line.crossing(self.a, self.b, sa, sb);
-            if within(t) {
-                found[0] = Some(self.hit(input, t, false));
+        } else if sa != sb {
+            if let Some(t) = line.crossing(self.a, self.b, sb) {
+                let point = if t == 0.0 { ray.origin } else { ray.at(t) };
+                found[0] = Some(Self::hit(t, point, self.normal, sb > 0)).filter(within);
             }
         }
         if let Some(out) = crossings {

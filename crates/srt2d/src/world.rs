@@ -37,7 +37,14 @@ impl Shape2 {
         match self {
             Shape2::Segment(s) => (s.a().min(s.b()), s.a().max(s.b())),
             Shape2::Polygon(p) => p.bounds(),
-            Shape2::Circle(c) => (c.center() - c.radius(), c.center() + c.radius()),
+            Shape2::Circle(c) => {
+                // Widened past the rounding of centre ± radius and of the cast's tangency test.
+                let pad = (c.center().abs().max_element() + c.radius()) * (64.0 * f64::EPSILON);
+                (
+                    c.center() - (c.radius() + pad),
+                    c.center() + (c.radius() + pad),
+                )
+            }
             Shape2::Aabb(b) => (b.min(), b.max()),
         }
     }
@@ -139,15 +146,30 @@ impl World {
         &self.shapes
     }
 
-    /// Slab test of the ray against a node's box within [0, t_max] (closed).
+    /// Slab test of the ray against a node's box within `[0, t_max]`, closed and conservative:
+    /// it never drops a box the ray touches. A zero direction component is an exact interval
+    /// test of the origin's coordinate (no `0 × ∞`); the other bounds are widened past their
+    /// rounding, and past that of the shapes' own `t`, so a hit a shape would report at or
+    /// before `t_max` is never pruned.
     #[inline]
-    fn box_entry(node: &Node, origin: DVec2, inv: DVec2, t_max: f64) -> Option<f64> {
-        let t0 = (node.min - origin) * inv;
-        let t1 = (node.max - origin) * inv;
-        let near = t0.min(t1).max_element().max(0.0);
-        // Widened a little so that rounding never loses a touching contact.
-        let far = t0.max(t1).min_element() * (1.0 + 4.0 * f64::EPSILON);
-        (near <= far.min(t_max)).then_some(near)
+    fn box_entry(node: &Node, origin: DVec2, dir: DVec2, inv: DVec2, t_max: f64) -> Option<f64> {
+        const SLACK: f64 = 64.0 * f64::EPSILON;
+        let mut near = 0.0f64;
+        let mut far = t_max + t_max * SLACK;
+        for k in 0..2 {
+            if dir[k] == 0.0 {
+                if origin[k] < node.min[k] || origin[k] > node.max[k] {
+                    return None;
+                }
+                continue;
+            }
+            let t0 = (node.min[k] - origin[k]) * inv[k];
+            let t1 = (node.max[k] - origin[k]) * inv[k];
+            let (lo, hi) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
+            near = near.max(lo - lo.abs() * SLACK);
+            far = far.min(hi + hi.abs() * SLACK);
+        }
+        (near <= far).then_some(near)
     }
 
     /// Visits the shapes whose boxes the ray meets, nearer boxes first, while `visit` returns
@@ -160,7 +182,7 @@ impl World {
         let mut stack = vec![0u32];
         while let Some(n) = stack.pop() {
             let node = &self.nodes[n as usize];
-            if Self::box_entry(node, ray.origin, inv, t_max).is_none() {
+            if Self::box_entry(node, ray.origin, ray.dir, inv, t_max).is_none() {
                 continue;
             }
             if node.count > 0 {
@@ -173,8 +195,8 @@ impl World {
                 }
             } else {
                 let (a, b) = (node.first, node.first + 1);
-                let ta = Self::box_entry(&self.nodes[a as usize], ray.origin, inv, t_max);
-                let tb = Self::box_entry(&self.nodes[b as usize], ray.origin, inv, t_max);
+                let ta = Self::box_entry(&self.nodes[a as usize], ray.origin, ray.dir, inv, t_max);
+                let tb = Self::box_entry(&self.nodes[b as usize], ray.origin, ray.dir, inv, t_max);
                 // Push the farther first so the nearer is visited first.
                 if ta.unwrap_or(f64::INFINITY) <= tb.unwrap_or(f64::INFINITY) {
                     stack.extend([b, a]);

@@ -237,15 +237,22 @@ fn t_close(got: f64, exact: &Q) -> bool {
     (got - e).abs() <= 4.0 * ulp
 }
 
+/// Cases and the cases that disagree (each counted once, with its first disagreement).
 #[derive(Default)]
 struct Tally {
     cases: usize,
     failures: Vec<String>,
+    current_failed: bool,
 }
 
 impl Tally {
+    fn begin(&mut self) {
+        self.cases += 1;
+        self.current_failed = false;
+    }
     fn check(&mut self, ok: bool, what: impl FnOnce() -> String) {
-        if !ok {
+        if !ok && !self.current_failed {
+            self.current_failed = true;
             self.failures.push(what());
         }
     }
@@ -273,7 +280,7 @@ fn check_ring(
     normals: &[DVec2],
     ray: Ray2,
 ) {
-    tally.cases += 1;
+    tally.begin();
     let (loc, expect) = ring_oracle(verts, ray.origin, ray.dir);
     let describe = || format!("vertices {verts:?}, ray {ray:?}");
     let matches = |h: &Hit2, e: &Expect| {
@@ -555,7 +562,7 @@ fn segments_agree_with_the_exact_oracle() {
             continue;
         }
         let seg = if k == 0 { seg } else { Segment::new(a, b).unwrap() };
-        tally.cases += 1;
+        tally.begin();
         let expect = segment_oracle(a, b, ray.origin, ray.dir);
         let got = seg.cast_all(&ray, f64::INFINITY);
         let ok = got.len() == expect.len()
@@ -617,7 +624,7 @@ fn world_axis_aligned_queries_agree_with_brute_force() {
             };
             let ray = Ray2::new(grid * s, dir * s);
             let t_max = rng.pick(&[f64::INFINITY, 10.0, 3.0]);
-            tally.cases += 1;
+            tally.begin();
             let brute: Vec<(usize, Hit2)> = shapes
                 .iter()
                 .enumerate()

@@ -31,26 +31,29 @@ pub(crate) enum Location {
     Boundary,
 }
 
-/// Winding-number point location with exact orientation tests (Sunday's crossing rule).
+/// Winding-number point location with exact orientation tests (Sunday's crossing rule); the
+/// orientation is computed only for edges that reach `p`'s row or contain it in their box.
 pub(crate) fn locate(vertices: &[DVec2], p: DVec2) -> Location {
     let mut winding = 0i64;
     let n = vertices.len();
     for i in 0..n {
-        let (a, b) = (vertices[i], vertices[(i + 1) % n]);
-        let o = orient(a, b, p);
-        if o == 0
-            && p.x >= a.x.min(b.x)
+        let (a, b) = (vertices[i], vertices[if i + 1 == n { 0 } else { i + 1 }]);
+        let upward = a.y <= p.y && b.y > p.y;
+        let downward = a.y > p.y && b.y <= p.y;
+        let in_box = p.x >= a.x.min(b.x)
             && p.x <= a.x.max(b.x)
             && p.y >= a.y.min(b.y)
-            && p.y <= a.y.max(b.y)
-        {
+            && p.y <= a.y.max(b.y);
+        if !(upward || downward || in_box) {
+            continue;
+        }
+        let o = orient(a, b, p);
+        if o == 0 && in_box {
             return Location::Boundary;
         }
-        if a.y <= p.y {
-            if b.y > p.y && o > 0 {
-                winding += 1;
-            }
-        } else if b.y <= p.y && o < 0 {
+        if upward && o > 0 {
+            winding += 1;
+        } else if downward && o < 0 {
             winding -= 1;
         }
     }

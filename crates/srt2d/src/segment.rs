@@ -1,4 +1,4 @@
-use crate::line::RayLine;
+use crate::line::{Estimate, RayLine};
 use crate::{in_range2, CastInput, Hit2, RayCast2, ShapeError};
 use glam::DVec2;
 use std::cmp::Ordering;
@@ -107,7 +107,15 @@ impl RayCast2 for Segment {
                     Some(Self::hit(line.t_on_line(end), end, self.normal, turn)).filter(within);
             }
         } else if sa != sb {
-            if let Some(t) = line.crossing(self.a, self.b, sb) {
+            // The quick estimate rejects crossings behind the origin or beyond t_max.
+            let beyond = |e: Estimate| e.t - 2.0 * e.error > input.t_max;
+            let exact_t = match line.crossing_estimate(self.a, self.b, sb) {
+                None => None,
+                Some(e) if beyond(e) => None,
+                Some(e) if e.error == 0.0 => Some(e.t),
+                Some(_) => line.crossing(self.a, self.b, sb),
+            };
+            if let Some(t) = exact_t {
                 let point = if t == 0.0 { ray.origin } else { ray.at(t) };
                 found[0] = Some(Self::hit(t, point, self.normal, sb > 0)).filter(within);
             }

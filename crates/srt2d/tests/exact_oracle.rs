@@ -33,7 +33,10 @@ struct P {
 }
 
 fn p(v: DVec2) -> P {
-    P { x: q(v.x), y: q(v.y) }
+    P {
+        x: q(v.x),
+        y: q(v.y),
+    }
 }
 
 fn sub(a: &P, b: &P) -> P {
@@ -183,9 +186,15 @@ fn ring_oracle(verts: &[DVec2], o: DVec2, d: DVec2) -> (Loc, Vec<Expect>) {
     let outward_faces = |edge: usize| {
         let e = sub(&vs[(edge + 1) % n], &vs[edge]);
         let normal = if ccw {
-            P { x: e.y.clone(), y: -e.x.clone() }
+            P {
+                x: e.y.clone(),
+                y: -e.x.clone(),
+            }
         } else {
-            P { x: -e.y.clone(), y: e.x.clone() }
+            P {
+                x: -e.y.clone(),
+                y: e.x.clone(),
+            }
         };
         dot(&normal, &d).signum()
     };
@@ -299,10 +308,14 @@ fn check_ring(
             })
         };
         tally.check(same, || {
-            format!("{}: {inside:?} contacts {got:?}, expected {expect:?}", describe())
+            format!(
+                "{}: {inside:?} contacts {got:?}, expected {expect:?}",
+                describe()
+            )
         });
         tally.check(
-            got.iter().all(|h| h.normal.dot(ray.dir) <= 1e-12 * ray.dir.length()),
+            got.iter()
+                .all(|h| h.normal.dot(ray.dir) <= 1e-12 * ray.dir.length()),
             || format!("{}: a normal does not face the ray: {got:?}", describe()),
         );
         let expected_first = match (loc, inside) {
@@ -316,14 +329,17 @@ fn check_ring(
             (Some(h), Some(Some(e))) => {
                 // Two contacts within rounding of each other may come in either order.
                 matches(&h, e)
-                    || expect.get(1).is_some_and(|e2| {
-                        matches(&h, e2) && t_close(e2.t.to_f64().unwrap(), &e.t)
-                    })
+                    || expect
+                        .get(1)
+                        .is_some_and(|e2| matches(&h, e2) && t_close(e2.t.to_f64().unwrap(), &e.t))
             }
             _ => false,
         };
         tally.check(ok, || {
-            format!("{}: {inside:?} first {first:?}, expected {expect:?} ({loc:?})", describe())
+            format!(
+                "{}: {inside:?} first {first:?}, expected {expect:?} ({loc:?})",
+                describe()
+            )
         });
     }
 }
@@ -331,7 +347,9 @@ fn check_ring(
 /// A star-shaped polygon with integer vertices around `center` (concave for most draws).
 fn star(rng: &mut Rng, center: DVec2, radius: f64) -> Option<Vec<DVec2>> {
     let n = rng.int(3, 11) as usize;
-    let mut angles: Vec<f64> = (0..n).map(|_| rng.range(0.0, std::f64::consts::TAU)).collect();
+    let mut angles: Vec<f64> = (0..n)
+        .map(|_| rng.range(0.0, std::f64::consts::TAU))
+        .collect();
     angles.sort_by(f64::total_cmp);
     let verts: Vec<DVec2> = angles
         .iter()
@@ -357,8 +375,12 @@ fn hard_ray(rng: &mut Rng, verts: &[DVec2], inside_point: Option<DVec2>) -> Ray2
     let n = verts.len();
     let k = rng.int(0, n as i64 - 1) as usize;
     let (v, next) = (verts[k], verts[(k + 1) % n]);
-    let lo = verts.iter().fold(DVec2::splat(f64::INFINITY), |m, &q| m.min(q));
-    let hi = verts.iter().fold(DVec2::splat(f64::NEG_INFINITY), |m, &q| m.max(q));
+    let lo = verts
+        .iter()
+        .fold(DVec2::splat(f64::INFINITY), |m, &q| m.min(q));
+    let hi = verts
+        .iter()
+        .fold(DVec2::splat(f64::NEG_INFINITY), |m, &q| m.max(q));
     let span = (hi - lo).max_element();
     let random_origin = |rng: &mut Rng| {
         inside_point.unwrap_or_else(|| {
@@ -379,7 +401,7 @@ fn hard_ray(rng: &mut Rng, verts: &[DVec2], inside_point: Option<DVec2>) -> Ray2
                 let d = DVec2::new(
                     rng.bits(-1.0, 1.0, bits) * len,
                     rng.bits(-1.0, 1.0, bits) * len,
-);
+                );
                 let _ = a;
                 let steps = rng.pick(&[1.0, 2.0, 3.0, 8.0, 0.5, 1.25]);
                 origin_before(v, d, steps).map(|o| Ray2::new(o, d))
@@ -398,7 +420,7 @@ fn hard_ray(rng: &mut Rng, verts: &[DVec2], inside_point: Option<DVec2>) -> Ray2
                 let sign = rng.pick(&[1.0, -1.0]);
                 (p(o).x == &p(v).x + (&p(next).x - &p(v).x) * q(f)
                     && p(o).y == &p(v).y + (&p(next).y - &p(v).y) * q(f))
-                    .then(|| Ray2::new(o, (next - v) * sign))
+                .then(|| Ray2::new(o, (next - v) * sign))
             }
             // A direction far below an ulp of the origin, often along a row of vertices.
             3 => {
@@ -464,8 +486,12 @@ fn polygons_agree_with_the_exact_oracle() {
         };
         let inside_point = (rng.int(0, 2) == 0).then(|| {
             // A full-mantissa point inside (the oracle says), or none.
-            let lo = verts.iter().fold(DVec2::splat(f64::INFINITY), |m, &q| m.min(q));
-            let hi = verts.iter().fold(DVec2::splat(f64::NEG_INFINITY), |m, &q| m.max(q));
+            let lo = verts
+                .iter()
+                .fold(DVec2::splat(f64::INFINITY), |m, &q| m.min(q));
+            let hi = verts
+                .iter()
+                .fold(DVec2::splat(f64::NEG_INFINITY), |m, &q| m.max(q));
             let vs: Vec<P> = verts.iter().map(|&v| p(v)).collect();
             (0..20)
                 .map(|_| DVec2::new(rng.range(lo.x, hi.x), rng.range(lo.y, hi.y)))
@@ -561,7 +587,11 @@ fn segments_agree_with_the_exact_oracle() {
         if !ray.is_valid() {
             continue;
         }
-        let seg = if k == 0 { seg } else { Segment::new(a, b).unwrap() };
+        let seg = if k == 0 {
+            seg
+        } else {
+            Segment::new(a, b).unwrap()
+        };
         tally.begin();
         let expect = segment_oracle(a, b, ray.origin, ray.dir);
         let got = seg.cast_all(&ray, f64::INFINITY);
@@ -610,12 +640,14 @@ fn world_axis_aligned_queries_agree_with_brute_force() {
         for _ in 0..8 {
             let grid = DVec2::new(rng.int(-25, 25) as f64, rng.int(-25, 25) as f64);
             let dir = match rng.int(0, 3) {
-                0 => rng.pick(&[
-                    DVec2::new(1.0, 0.0),
-                    DVec2::new(-1.0, 0.0),
-                    DVec2::new(0.0, 1.0),
-                    DVec2::new(0.0, -1.0),
-                ]) * rng.pick(&[1.0, 0.5, 3.0, 2f64.powi(-45)]),
+                0 => {
+                    rng.pick(&[
+                        DVec2::new(1.0, 0.0),
+                        DVec2::new(-1.0, 0.0),
+                        DVec2::new(0.0, 1.0),
+                        DVec2::new(0.0, -1.0),
+                    ]) * rng.pick(&[1.0, 0.5, 3.0, 2f64.powi(-45)])
+                }
                 1 => DVec2::new(rng.pick(&[1.0, -1.0]), rng.pick(&[1.0, -1.0])),
                 _ => {
                     let a = rng.range(0.0, std::f64::consts::TAU);

@@ -8,7 +8,7 @@
 //! same exact signs.
 
 use crate::exact::orient;
-use crate::line::RayLine;
+use crate::line::{Estimate, RayLine};
 use crate::{CastInput, Hit2, Inside};
 use glam::DVec2;
 use std::cmp::Ordering;
@@ -81,6 +81,11 @@ pub(crate) fn turns(vertices: &[DVec2], counter_clockwise: bool) -> Vec<i8> {
             }
         })
         .collect()
+}
+
+/// The smallest `t` an estimate allows, with a margin.
+fn lower(e: &Estimate) -> f64 {
+    e.t - e.error * 2.0
 }
 
 /// Where a neighbour of a vertex on the line lies, seen from that vertex.
@@ -176,6 +181,25 @@ pub(crate) fn cast_ring(
             *best = Some(hit);
         }
     };
+    let mut pending = [(Estimate { t: 0.0, error: 0.0 }, 0usize); 8];
+    let mut pending_len = 0;
+    // The crossing of edge i, with the normal on the side the ray comes from: outward when
+    // entering, that is when the edge's start is on the interior's side of the ray.
+    let crossing_hit = |i: usize, estimate: Estimate| {
+        let j = if i + 1 == n { 0 } else { i + 1 };
+        let t = if estimate.error == 0.0 {
+            estimate.t
+        } else {
+            line.crossing(vertices[i], vertices[j], sides[j])?
+        };
+        let sigma = if w * sides[i] > 0 { 1.0 } else { -1.0 };
+        Some(Hit2 {
+            t: t + 0.0,
+            point: if t == 0.0 { ray.origin } else { ray.at(t) },
+            normal: normals[i] * sigma,
+            edge: Some(i),
+        })
+    };
     let toward = |from: usize, to: usize, s: i8| match s {
         1 => Toward::Left,
         -1 => Toward::Right,
@@ -191,32 +215,19 @@ pub(crate) fn cast_ring(
             let Some(estimate) = line.crossing_estimate(vertices[i], vertices[j], sj) else {
                 continue;
             };
-            // Only a crossing that may be within t_max (and, without a list, the nearest) is
-            // computed fully.
-            let bound = match best {
-                Some(b) if !keep => b.t,
-                _ => input.t_max,
-            };
-            if estimate.t - estimate.error * 2.0 > bound {
+            if lower(&estimate) > t_max {
                 continue;
             }
-            let t = if estimate.error == 0.0 {
-                estimate.t
-            } else {
-                match line.crossing(vertices[i], vertices[j], sj) {
-                    Some(t) => t,
-                    None => continue,
-                }
-            };
-            // Entering (from outside) when the edge's start is on the interior's side.
-            let sigma = if w * si > 0 { 1.0 } else { -1.0 };
-            let hit = Hit2 {
-                t: t + 0.0,
-                point: if t == 0.0 { ray.origin } else { ray.at(t) },
-                normal: normals[i] * sigma,
-                edge: Some(i),
-            };
-            record(hit, &mut best, &mut crossings);
+            // Without a list, crossings wait until all are known and only those that may be
+            // the nearest are computed fully.
+            if !keep && pending_len < pending.len() {
+                pending[pending_len] = (estimate, i);
+                pending_len += 1;
+                continue;
+            }
+            if let Some(hit) = crossing_hit(i, estimate) {
+                record(hit, &mut best, &mut crossings);
+            }
         } else if si == 0 {
             if line.ahead(vertices[i]) >= 0 {
                 let p = if i == 0 { n - 1 } else { i - 1 };
@@ -260,6 +271,17 @@ pub(crate) fn cast_ring(
                 };
                 record(hit, &mut best, &mut crossings);
             }
+        }
+    }
+    let waiting = &mut pending[..pending_len];
+    waiting.sort_by(|a, b| lower(&a.0).total_cmp(&lower(&b.0)));
+    for &(estimate, i) in waiting.iter() {
+        // Past the best by more than both errors: certainly later.
+        if best.is_some_and(|b| lower(&estimate) > b.t + b.t * (16.0 * f64::EPSILON)) {
+            break;
+        }
+        if let Some(hit) = crossing_hit(i, estimate) {
+            record(hit, &mut best, &mut crossings);
         }
     }
     if let Some(out) = crossings {

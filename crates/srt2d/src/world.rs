@@ -16,7 +16,7 @@
 //! ```
 
 use crate::{Aabb, CastInput, Circle, Hit2, Polygon, Ray2, RayCast2, Segment};
-use glam::DVec2;
+use glam::{BVec2, DVec2};
 
 /// A shape in a world (a closed set of kinds, dispatched by `match`).
 #[derive(Clone, Debug, PartialEq)]
@@ -147,28 +147,27 @@ impl World {
     }
 
     /// Slab test of the ray against a node's box within `[0, t_max]`, closed and conservative:
-    /// it never drops a box the ray touches. A zero direction component is an exact interval
-    /// test of the origin's coordinate (no `0 × ∞`); the other bounds are widened past their
-    /// rounding, and past that of the shapes' own `t`, so a hit a shape would report at or
-    /// before `t_max` is never pruned.
+    /// it never drops a box the ray touches. An axis the ray does not move along (`flat`)
+    /// is an exact interval test of the origin's coordinate, whatever `0 × ∞` gave. The other
+    /// bounds are widened past their rounding, and past that of the shapes' own `t`, so a hit
+    /// a shape would report at or before `t_max` is never pruned.
     #[inline]
-    fn box_entry(node: &Node, origin: DVec2, dir: DVec2, inv: DVec2, t_max: f64) -> Option<f64> {
+    fn box_entry(node: &Node, origin: DVec2, inv: DVec2, flat: BVec2, t_max: f64) -> Option<f64> {
         const SLACK: f64 = 64.0 * f64::EPSILON;
-        let mut near = 0.0f64;
-        let mut far = t_max + t_max * SLACK;
-        for k in 0..2 {
-            if dir[k] == 0.0 {
-                if origin[k] < node.min[k] || origin[k] > node.max[k] {
-                    return None;
-                }
-                continue;
-            }
-            let t0 = (node.min[k] - origin[k]) * inv[k];
-            let t1 = (node.max[k] - origin[k]) * inv[k];
-            let (lo, hi) = if t0 <= t1 { (t0, t1) } else { (t1, t0) };
-            near = near.max(lo - lo.abs() * SLACK);
-            far = far.min(hi + hi.abs() * SLACK);
-        }
+        let t0 = (node.min - origin) * inv;
+        let t1 = (node.max - origin) * inv;
+        let within = origin.cmpge(node.min) & origin.cmple(node.max);
+        let open = DVec2::select(within, DVec2::INFINITY, DVec2::NEG_INFINITY);
+        let lo = DVec2::select(flat, -open, t0.min(t1));
+        let hi = DVec2::select(flat, open, t0.max(t1));
+        // Scaled rather than shifted, so that infinities stay infinities.
+        let slack = DVec2::splat(SLACK);
+        let near = (lo * (DVec2::ONE - slack.copysign(lo)))
+            .max_element()
+            .max(0.0);
+        let far = (hi * (DVec2::ONE + slack.copysign(hi)))
+            .min_element()
+            .min(t_max * (1.0 + SLACK));
         (near <= far).then_some(near)
     }
 
@@ -179,10 +178,11 @@ impl World {
             return;
         }
         let inv = ray.dir.recip();
+        let flat = ray.dir.cmpeq(DVec2::ZERO);
         let mut stack = vec![0u32];
         while let Some(n) = stack.pop() {
             let node = &self.nodes[n as usize];
-            if Self::box_entry(node, ray.origin, ray.dir, inv, t_max).is_none() {
+            if Self::box_entry(node, ray.origin, inv, flat, t_max).is_none() {
                 continue;
             }
             if node.count > 0 {
@@ -195,8 +195,8 @@ impl World {
                 }
             } else {
                 let (a, b) = (node.first, node.first + 1);
-                let ta = Self::box_entry(&self.nodes[a as usize], ray.origin, ray.dir, inv, t_max);
-                let tb = Self::box_entry(&self.nodes[b as usize], ray.origin, ray.dir, inv, t_max);
+                let ta = Self::box_entry(&self.nodes[a as usize], ray.origin, inv, flat, t_max);
+                let tb = Self::box_entry(&self.nodes[b as usize], ray.origin, inv, flat, t_max);
                 // Push the farther first so the nearer is visited first.
                 if ta.unwrap_or(f64::INFINITY) <= tb.unwrap_or(f64::INFINITY) {
                     stack.extend([b, a]);

@@ -156,18 +156,21 @@ impl World {
         const SLACK: f64 = 64.0 * f64::EPSILON;
         let t0 = (node.min - origin) * inv;
         let t1 = (node.max - origin) * inv;
-        let within = origin.cmpge(node.min) & origin.cmple(node.max);
-        let open = DVec2::select(within, DVec2::INFINITY, DVec2::NEG_INFINITY);
-        let lo = DVec2::select(flat, -open, t0.min(t1));
-        let hi = DVec2::select(flat, open, t0.max(t1));
-        // Scaled rather than shifted, so that infinities stay infinities.
-        let slack = DVec2::splat(SLACK);
-        let near = (lo * (DVec2::ONE - slack.copysign(lo)))
-            .max_element()
-            .max(0.0);
-        let far = (hi * (DVec2::ONE + slack.copysign(hi)))
-            .min_element()
-            .min(t_max * (1.0 + SLACK));
+        let (lo, hi) = if flat.any() {
+            let within = origin.cmpge(node.min) & origin.cmple(node.max);
+            let open = DVec2::select(within, DVec2::INFINITY, DVec2::NEG_INFINITY);
+            (
+                DVec2::select(flat, -open, t0.min(t1)),
+                DVec2::select(flat, open, t0.max(t1)),
+            )
+        } else {
+            (t0.min(t1), t0.max(t1))
+        };
+        // The signs of the bounds are exact (rounded differences keep their sign): a
+        // negative `far` is a box behind the origin, and widening a non-negative bound is a
+        // scaling, which keeps infinities.
+        let near = lo.max_element().max(0.0) * (1.0 - SLACK);
+        let far = hi.min_element().min(t_max) * (1.0 + SLACK);
         (near <= far).then_some(near)
     }
 

@@ -56,6 +56,20 @@ impl Aabb {
 
 impl RayCast2 for Aabb {
     fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
+        if !input.is_usable() {
+            return None;
+        }
+        self.cast_usable(input, crossings)
+    }
+}
+
+impl Aabb {
+    /// [`RayCast2::cast_input`] for a usable input (the `World` checks the ray once).
+    pub(crate) fn cast_usable(
+        &self,
+        input: &CastInput,
+        crossings: Option<&mut Vec<Hit2>>,
+    ) -> Option<Hit2> {
         let ring = Ring {
             vertices: &self.corners(),
             normals: &NORMALS,

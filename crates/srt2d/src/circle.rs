@@ -40,10 +40,21 @@ impl Circle {
 
 impl RayCast2 for Circle {
     fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
-        let ray = input.ray;
-        if !ray.is_valid() || !(input.t_max >= 0.0) {
+        if !input.is_usable() {
             return None;
         }
+        self.cast_usable(input, crossings)
+    }
+}
+
+impl Circle {
+    /// [`RayCast2::cast_input`] for a usable input (the `World` checks the ray once).
+    pub(crate) fn cast_usable(
+        &self,
+        input: &CastInput,
+        crossings: Option<&mut Vec<Hit2>>,
+    ) -> Option<Hit2> {
+        let ray = input.ray;
         let f = ray.origin - self.center;
         let a = ray.dir.length_squared();
         let h = f.dot(ray.dir);

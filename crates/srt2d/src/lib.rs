@@ -200,6 +200,11 @@ impl CastInput {
     pub fn with_inside(self, inside: Inside) -> Self {
         Self { inside, ..self }
     }
+
+    /// A valid ray and a `t_max` that is not negative or NaN: anything else hits nothing.
+    pub(crate) fn is_usable(&self) -> bool {
+        self.ray.is_valid() && self.t_max >= 0.0
+    }
 }
 
 /// Why a shape could not be made.

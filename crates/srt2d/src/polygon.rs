@@ -191,6 +191,20 @@ fn folds_back(p: DVec2, shared: DVec2, q: DVec2) -> bool {
 
 impl RayCast2 for Polygon {
     fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
+        if !input.is_usable() {
+            return None;
+        }
+        self.cast_usable(input, crossings)
+    }
+}
+
+impl Polygon {
+    /// [`RayCast2::cast_input`] for a usable input (the `World` checks the ray once).
+    pub(crate) fn cast_usable(
+        &self,
+        input: &CastInput,
+        crossings: Option<&mut Vec<Hit2>>,
+    ) -> Option<Hit2> {
         let ring = Ring {
             vertices: &self.vertices,
             normals: &self.normals,

@@ -120,7 +120,7 @@ fn arriving_from(first: Toward, second: Toward, turn: i8) -> Location {
     }
 }
 
-/// Casts against a ring. The normal rule, for every contact, from exact signs:
+/// Casts against a ring (`input` usable: see [`CastInput::is_usable`]). The normal rule, for every contact, from exact signs:
 /// - the side: the outward normal if the ray arrives at the contact from outside the shape or
 ///   along its boundary, the inward one if it arrives from inside;
 /// - an edge crossed in its interior gives its own normal;
@@ -133,9 +133,6 @@ pub(crate) fn cast_ring(
     mut crossings: Option<&mut Vec<Hit2>>,
 ) -> Option<Hit2> {
     let ray = input.ray;
-    if !ray.is_valid() || !(input.t_max >= 0.0) {
-        return None;
-    }
     let location = locate(ring.vertices, ray.origin);
     let solid = Hit2 {
         t: 0.0,

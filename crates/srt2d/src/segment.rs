@@ -72,10 +72,21 @@ impl Segment {
 
 impl RayCast2 for Segment {
     fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
-        let ray = input.ray;
-        if !ray.is_valid() || !(input.t_max >= 0.0) {
+        if !input.is_usable() {
             return None;
         }
+        self.cast_usable(input, crossings)
+    }
+}
+
+impl Segment {
+    /// [`RayCast2::cast_input`] for a usable input (the `World` checks the ray once).
+    pub(crate) fn cast_usable(
+        &self,
+        input: &CastInput,
+        crossings: Option<&mut Vec<Hit2>>,
+    ) -> Option<Hit2> {
+        let ray = input.ray;
         let line = RayLine::new(&ray);
         let (sa, sb) = (line.side(self.a), line.side(self.b));
         let within = |h: &Hit2| h.t <= input.t_max;

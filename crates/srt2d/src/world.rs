@@ -50,6 +50,18 @@ impl Shape2 {
     }
 }
 
+impl Shape2 {
+    /// The first contact for a usable input, without checking it again.
+    fn cast_usable(&self, input: &CastInput) -> Option<Hit2> {
+        match self {
+            Shape2::Segment(s) => s.cast_usable(input, None),
+            Shape2::Polygon(p) => p.cast_usable(input, None),
+            Shape2::Circle(c) => c.cast_usable(input, None),
+            Shape2::Aabb(b) => b.cast_usable(input, None),
+        }
+    }
+}
+
 impl RayCast2 for Shape2 {
     fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
         match self {
@@ -177,7 +189,7 @@ impl World {
     /// Visits the shapes whose boxes the ray meets, nearer boxes first, while `visit` returns
     /// a limit; the limit shrinks the search.
     fn traverse(&self, ray: &Ray2, mut t_max: f64, mut visit: impl FnMut(u32, f64) -> Option<f64>) {
-        if self.shapes.is_empty() || !ray.is_valid() {
+        if self.shapes.is_empty() || !CastInput::new(*ray).with_t_max(t_max).is_usable() {
             return;
         }
         let inv = ray.dir.recip();
@@ -215,7 +227,8 @@ impl World {
     pub fn cast_closest(&self, ray: &Ray2, t_max: f64) -> Option<(usize, Hit2)> {
         let mut best: Option<(usize, Hit2)> = None;
         self.traverse(ray, t_max, |id, limit| {
-            let hit = self.shapes[id as usize].cast_max(ray, limit)?;
+            let hit =
+                self.shapes[id as usize].cast_usable(&CastInput::new(*ray).with_t_max(limit))?;
             let better =
                 best.is_none_or(|(bid, b)| hit.t < b.t || (hit.t == b.t && (id as usize) < bid));
             if better {
@@ -236,7 +249,8 @@ impl World {
         mut callback: impl FnMut(usize, &Hit2) -> Control,
     ) {
         self.traverse(ray, t_max, |id, limit| {
-            let hit = self.shapes[id as usize].cast_max(ray, limit)?;
+            let hit =
+                self.shapes[id as usize].cast_usable(&CastInput::new(*ray).with_t_max(limit))?;
             match callback(id as usize, &hit) {
                 Control::Continue => None,
                 Control::Stop => Some(-1.0),

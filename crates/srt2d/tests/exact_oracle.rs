@@ -147,11 +147,13 @@ struct Expect {
     t: Q,
     edge: usize,
     outward: bool,
+    at_vertex: bool,
 }
 
 /// Every contact of the ray with the ring, t >= 0, in order of t, with srt2d's documented
-/// normal rule applied to exact geometry.
-fn ring_oracle(verts: &[DVec2], o: DVec2, d: DVec2) -> (Loc, Vec<Expect>) {
+/// normal rule applied to exact geometry; the origin's location; whether the ray runs along an
+/// edge (at t >= 0).
+fn ring_oracle(verts: &[DVec2], o: DVec2, d: DVec2) -> (Loc, Vec<Expect>, bool) {
     let vs: Vec<P> = verts.iter().map(|&v| p(v)).collect();
     let (o, d) = (p(o), p(d));
     let n = vs.len();
@@ -160,6 +162,7 @@ fn ring_oracle(verts: &[DVec2], o: DVec2, d: DVec2) -> (Loc, Vec<Expect>) {
     let dd = dot(&d, &d);
     // (t, kind): kind 0 = edge interior, 1 = vertex, 2 = origin inside a collinear edge.
     let mut all: Vec<(Q, u8, usize)> = Vec::new();
+    let mut along = false;
     for i in 0..n {
         let (a, b) = (&vs[i], &vs[(i + 1) % n]);
         let e = sub(b, a);
@@ -177,6 +180,7 @@ fn ring_oracle(verts: &[DVec2], o: DVec2, d: DVec2) -> (Loc, Vec<Expect>) {
         } else if cross(&ao, &d).is_zero() {
             // Collinear edge: the origin strictly inside it is a contact of its own.
             let (ta, tb) = (dot(&ao, &d) / &dd, dot(&sub(b, &o), &d) / &dd);
+            along |= !ta.is_negative() || !tb.is_negative();
             if (ta.is_negative() && tb.is_positive()) || (ta.is_positive() && tb.is_negative()) {
                 all.push((Q::zero(), 2, i));
             }
@@ -231,9 +235,10 @@ fn ring_oracle(verts: &[DVec2], o: DVec2, d: DVec2) -> (Loc, Vec<Expect>) {
             t: t.clone(),
             edge,
             outward: *kind == 2 || outward,
+            at_vertex: *kind == 1,
         });
     }
-    (locate(&vs, &o), out)
+    (locate(&vs, &o), out, along)
 }
 
 /// Within 4 units of rounding of the exact value; exactly +0.0 for zero.
@@ -246,12 +251,17 @@ fn t_close(got: f64, exact: &Q) -> bool {
     (got - e).abs() <= 4.0 * ulp
 }
 
-/// Cases and the cases that disagree (each counted once, with its first disagreement).
+/// Cases and the cases that disagree (each counted once, with its first disagreement), and
+/// how many cases were of the hard kinds.
 #[derive(Default)]
 struct Tally {
     cases: usize,
     failures: Vec<String>,
     current_failed: bool,
+    through_vertex: usize,
+    along_edge: usize,
+    from_inside: usize,
+    tiny_dir: usize,
 }
 
 impl Tally {
@@ -265,10 +275,21 @@ impl Tally {
             self.failures.push(what());
         }
     }
+    fn kinds(&mut self, vertex: bool, along: bool, inside: bool, ray: &Ray2) {
+        self.through_vertex += usize::from(vertex);
+        self.along_edge += usize::from(along);
+        self.from_inside += usize::from(inside);
+        self.tiny_dir += usize::from(ray.origin + ray.dir == ray.origin);
+    }
     fn finish(self, family: &str) {
         eprintln!(
-            "{family}: {} cases, {} disagreements",
+            "{family}: {} cases ({} with a vertex on the ray, {} along an edge, {} from inside, \
+             {} with a direction below half an ulp of the origin), {} disagreements",
             self.cases,
+            self.through_vertex,
+            self.along_edge,
+            self.from_inside,
+            self.tiny_dir,
             self.failures.len()
         );
         assert!(
@@ -290,7 +311,13 @@ fn check_ring(
     ray: Ray2,
 ) {
     tally.begin();
-    let (loc, expect) = ring_oracle(verts, ray.origin, ray.dir);
+    let (loc, expect, along) = ring_oracle(verts, ray.origin, ray.dir);
+    tally.kinds(
+        expect.iter().any(|e| e.at_vertex),
+        along,
+        loc == Loc::Inside,
+        &ray,
+    );
     let describe = || format!("vertices {verts:?}, ray {ray:?}");
     let matches = |h: &Hit2, e: &Expect| {
         let sign = if e.outward { 1.0 } else { -1.0 };
@@ -509,6 +536,16 @@ fn polygons_agree_with_the_exact_oracle() {
         let poly = Polygon::new(&verts).unwrap();
         check_ring(&mut tally, &poly, &verts, poly.normals(), ray);
     }
+    // The draw reaches the hard cases (a share of each, or the comparison proves little).
+    let share = |k: usize| k * 20 >= tally.cases;
+    assert!(
+        share(tally.through_vertex) && share(tally.along_edge),
+        "too few exact cases"
+    );
+    assert!(
+        share(tally.from_inside) && share(tally.tiny_dir),
+        "too few inside/tiny cases"
+    );
     tally.finish("polygons");
 }
 
@@ -594,6 +631,14 @@ fn segments_agree_with_the_exact_oracle() {
         };
         tally.begin();
         let expect = segment_oracle(a, b, ray.origin, ray.dir);
+        tally.kinds(
+            [a, b]
+                .iter()
+                .any(|&e| cross(&p(ray.dir), &sub(&p(e), &p(ray.origin))).is_zero()),
+            expect.len() == 2,
+            false,
+            &ray,
+        );
         let got = seg.cast_all(&ray, f64::INFINITY);
         let ok = got.len() == expect.len()
             && got.iter().zip(&expect).all(|(h, (t, turned))| {
@@ -657,6 +702,16 @@ fn world_axis_aligned_queries_agree_with_brute_force() {
             let ray = Ray2::new(grid * s, dir * s);
             let t_max = rng.pick(&[f64::INFINITY, 10.0, 3.0]);
             tally.begin();
+            // Axis-aligned along a box side's line: what the slab test used to lose.
+            let side_line = shapes.iter().any(|sh| match sh {
+                Shape2::Aabb(b) => {
+                    (ray.dir.y == 0.0 && (ray.origin.y == b.min().y || ray.origin.y == b.max().y))
+                        || (ray.dir.x == 0.0
+                            && (ray.origin.x == b.min().x || ray.origin.x == b.max().x))
+                }
+                _ => false,
+            });
+            tally.kinds(false, side_line, false, &ray);
             let brute: Vec<(usize, Hit2)> = shapes
                 .iter()
                 .enumerate()
@@ -698,6 +753,10 @@ fn world_axis_aligned_queries_agree_with_brute_force() {
             });
         }
     }
+    assert!(
+        tally.along_edge * 20 >= tally.cases,
+        "too few rays along box sides"
+    );
     tally.finish("world");
 }
 
@@ -714,7 +773,8 @@ fn the_oracle_itself_finds_known_answers() {
         DVec2::new(-1.0, 2.0),
         DVec2::new(-2.0, 2.0),
     ];
-    let (loc, e) = ring_oracle(&u, DVec2::new(-1.5, 1.0), DVec2::new(1.0, 0.0));
+    let (loc, e, along) = ring_oracle(&u, DVec2::new(-1.5, 1.0), DVec2::new(1.0, 0.0));
+    assert!(!along);
     assert_eq!(loc, Loc::Inside);
     let got: Vec<(f64, usize, bool)> = e
         .iter()

@@ -1,3 +1,4 @@
+use crate::exact::{cross_value, diff};
 use crate::{in_range, in_range2, CastInput, Hit2, Inside, RayCast2, ShapeError};
 use glam::DVec2;
 
@@ -58,8 +59,11 @@ impl Circle {
         let f = ray.origin - self.center;
         let a = ray.dir.length_squared();
         let h = f.dot(ray.dir);
-        // Without cancellation: r² - |f⊥|², f⊥ the part of f across the ray.
-        let perp = (f - ray.dir * (h / a)).length();
+        // The centre's distance from the ray's line, |d × (c - o)| / |d|, with the cross
+        // product accurate to an ulp (so a tangent is decided to an ulp of the radius, not of
+        // the distance to the origin), then r² - perp² without cancellation.
+        let (wh, wl) = diff(self.center, ray.origin);
+        let perp = cross_value(ray.dir, DVec2::ZERO, wh, wl).abs() / a.sqrt();
         let r = self.radius;
         let disc = (r - perp) * (r + perp);
         if disc < 0.0 {
@@ -157,6 +161,29 @@ mod tests {
         assert!(c
             .cast_input(&CastInput::new(ray).with_inside(Inside::Miss), None)
             .is_none());
+    }
+
+    #[test]
+    fn tangency_is_decided_to_the_radius_not_the_distance() {
+        // From 1e10 away a distance computed from f = origin - centre is off by ~1e-6; the
+        // cross product keeps the error at an ulp of the radius.
+        let c = Circle::new(v(0.0, 0.0), 1.0).unwrap();
+        assert!(c
+            .cast(&Ray2::new(v(-1e10, 1.0 + 1e-12), v(1.0, 0.0)))
+            .is_none());
+        let tangent = c.cast(&Ray2::new(v(-1e10, 1.0), v(1.0, 0.0))).unwrap();
+        assert!((tangent.point - v(0.0, 1.0)).length() < 1e-5);
+        assert_eq!(tangent.t, 1e10);
+        // So the World's padded box of the circle holds every hit the circle reports.
+        let world = crate::World::new(vec![crate::Shape2::Circle(c)]);
+        for y in [1.0, 1.0 - 1e-15, 1.0 + 1e-15, -1.0] {
+            let ray = Ray2::new(v(-1e10, y), v(1.0, 0.0));
+            assert_eq!(
+                world.cast_closest(&ray, f64::INFINITY).map(|h| h.1),
+                c.cast(&ray),
+                "{y}"
+            );
+        }
     }
 
     #[test]

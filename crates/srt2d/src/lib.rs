@@ -20,14 +20,16 @@
 //!   `dir × (vertex - origin)` (the point `origin + dir` is never formed, so full-mantissa
 //!   origins and directions far below an ulp of the origin are exact too); inside or outside,
 //!   hit or miss, which edge or vertex, and which normal follow from such exact signs alone.
-//!   `t` is within a few units of rounding of the exact value.
+//!   `t` is within a few units of rounding of the exact value. (Circles are computed in
+//!   floating point: a ray within rounding of tangent may touch or miss.)
 //! - A ray collinear with an edge hits where it first reaches the edge; see [`Polygon`] for
 //!   the normal at vertices and along edges.
 //! - An origin inside a shape: [`Inside`] chooses between a hit at t = 0 (solid), the exit point
 //!   with the normal facing inward (hollow), or no hit (the classic method's answer).
 //! - Every contact's normal faces the ray (`normal · dir ≤ 0`, zero only for a ray along an
 //!   edge or tangent to a circle): the outward normal where the ray arrives from outside, the
-//!   inward one where it arrives from inside (an exit, or a re-entry's exit in a concave shape).
+//!   inward one where it arrives from inside (every exit, also after re-entering a concave
+//!   shape from an inside origin).
 //! - The supported range: every coordinate, radius and direction component is zero or has a
 //!   magnitude in [`MIN_MAGNITUDE`] ..= [`MAX_MAGNITUDE`] (2^-400 ≈ 3.9e-121 to 2^500 ≈
 //!   3.3e150). Shapes outside it are [`ShapeError::OutOfRange`]; a ray outside it fails

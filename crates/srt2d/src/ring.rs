@@ -120,7 +120,8 @@ fn arriving_from(first: Toward, second: Toward, turn: i8) -> Location {
     }
 }
 
-/// Casts against a ring (`input` usable: see [`CastInput::is_usable`]). The normal rule, for every contact, from exact signs:
+/// Casts against a ring (`input` usable: see [`CastInput::is_usable`]). The normal rule, for
+/// every contact, from exact signs:
 /// - the side: the outward normal if the ray arrives at the contact from outside the shape or
 ///   along its boundary, the inward one if it arrives from inside;
 /// - an edge crossed in its interior gives its own normal;

@@ -369,6 +369,17 @@ fn check_ring(
             )
         });
     }
+    // t_max: the first contact from outside is dropped by half its t and kept by twice it.
+    if let (Loc::Outside, Some(e)) = (loc, expect.first()) {
+        let t = e.t.to_f64().unwrap();
+        tally.check(
+            shape.cast_max(&ray, t * 0.5).is_none()
+                && shape
+                    .cast_max(&ray, t * 2.0)
+                    .is_some_and(|h| t_close(h.t, &e.t)),
+            || format!("{}: t_max around {t}", describe()),
+        );
+    }
 }
 
 /// A star-shaped polygon with integer vertices around `center` (concave for most draws).

@@ -9,7 +9,9 @@
 //! zero) guarantees: every coordinate there is a multiple of 2^-452 below 2^501, so products
 //! of two differences stay above 2^-904 and below 2^1004.
 
+use crate::big::Big;
 use glam::DVec2;
+use std::cmp::Ordering;
 
 /// The unit roundoff, 2^-53.
 const U: f64 = f64::EPSILON / 2.0;
@@ -199,6 +201,37 @@ pub(crate) fn cross_value(uh: DVec2, ul: DVec2, vh: DVec2, vl: DVec2) -> f64 {
     }
 }
 
+/// How squarely two edges face a direction, compared exactly: `|d × e1| / |e1|` against
+/// `|d × e2| / |e2|` for `e1 = b1 - a1`, `e2 = b2 - a2` (the magnitudes of `normal · d` for
+/// their unit normals). Floating point with a margin well above its error (a few units of
+/// rounding) decides almost always; near a tie the squares, a polynomial of degree six, are
+/// compared in big integers.
+pub(crate) fn compare_facing(d: DVec2, a1: DVec2, b1: DVec2, a2: DVec2, b2: DVec2) -> Ordering {
+    const MARGIN: f64 = 1.0 + 1.0 / (1u64 << 45) as f64;
+    let (e1h, e1l) = diff(b1, a1);
+    let (e2h, e2l) = diff(b2, a2);
+    let f1 = cross_value(d, DVec2::ZERO, e1h, e1l).abs() / e1h.length();
+    let f2 = cross_value(d, DVec2::ZERO, e2h, e2l).abs() / e2h.length();
+    if f1 > f2 * MARGIN {
+        return Ordering::Greater;
+    }
+    if f2 > f1 * MARGIN {
+        return Ordering::Less;
+    }
+    let big = |p: DVec2| (Big::from_f64(p.x), Big::from_f64(p.y));
+    let (dx, dy) = big(d);
+    let edge = |a: DVec2, b: DVec2| {
+        let ((ax, ay), (bx, by)) = (big(a), big(b));
+        (bx.sub(&ax), by.sub(&ay))
+    };
+    let ((x1, y1), (x2, y2)) = (edge(a1, b1), edge(a2, b2));
+    let c1 = dx.mul(&y1).sub(&dy.mul(&x1));
+    let c2 = dx.mul(&y2).sub(&dy.mul(&x2));
+    let l1 = x1.mul(&x1).add(&y1.mul(&y1));
+    let l2 = x2.mul(&x2).add(&y2.mul(&y2));
+    c1.mul(&c1).mul(&l2).cmp_abs(&c2.mul(&c2).mul(&l1))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -248,6 +281,33 @@ mod tests {
         );
         assert_eq!(orient(v(12.0, 12.0), v(24.0, 24.0), v(0.5, 0.5)), 0);
         assert_eq!(orient(v(0.0, 0.0), v(1.0, 0.0), v(0.5, -1e-300)), -1);
+    }
+
+    #[test]
+    fn facing_comparison_is_exact_at_and_near_ties() {
+        let d = v(1.0, 1.0);
+        let o = DVec2::ZERO;
+        // The two edges of a square's corner face a diagonal equally.
+        assert_eq!(
+            compare_facing(d, o, v(0.0, 1.0), o, v(1.0, 0.0)),
+            Ordering::Equal
+        );
+        assert_eq!(
+            compare_facing(d, o, v(0.0, 1.0), o, v(2.0, 0.0)),
+            Ordering::Equal
+        );
+        // Tilted by far less than the float margin: still decided.
+        // |d × e| = 1 + 2^-60 against 1, with |e| equal to within 2^-121.
+        let tilt = v(1.0, -(2f64.powi(-60)));
+        assert_eq!(compare_facing(d, o, v(0.0, 1.0), o, tilt), Ordering::Less);
+        assert_eq!(
+            compare_facing(d, o, tilt, o, v(0.0, 1.0)),
+            Ordering::Greater
+        );
+        assert_eq!(
+            compare_facing(v(1.0, 3.0), o, v(0.0, 1.0), o, v(1.0, 0.0)),
+            Ordering::Less
+        );
     }
 
     #[test]

@@ -43,6 +43,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod aabb;
+mod big;
 mod circle;
 mod exact;
 mod line;
@@ -284,11 +285,13 @@ pub trait RayCast2 {
     /// back to world space (the normal by the inverse transpose). `None` for a singular map
     /// or a ray that leaves the supported range in shape space.
     ///
-    /// Under any map, non-uniform scale and shear included, the edge and normal are chosen in
-    /// shape space; the rule (see [`Polygon`]) uses only sides, inside/outside and the signs
-    /// of `normal · dir`, which affine maps preserve, so the choice is the one world space
-    /// would give for the same ray. Exactness is that of the ray as mapped into shape space
-    /// (rounded): a world ray exactly through a placed vertex may pass beside it there.
+    /// The edge and normal are chosen in shape space, by the shape's rules applied to the ray
+    /// as mapped into it (rounded: a world ray exactly through a placed vertex may pass beside
+    /// it there). Sides, inside or outside and hit or miss are the same in both spaces; under a
+    /// non-uniform scale or a shear the vertex rule's "faces the ray most" compares angles
+    /// that the map changes, so at a vertex the edge may differ from the one the same polygon
+    /// placed in world space would give (the normal returned is always that edge's world
+    /// normal, facing the world ray).
     fn cast_transformed(&self, transform: &DAffine2, input: &CastInput) -> Option<Hit2> {
         if transform.matrix2.determinant() == 0.0 || !transform.is_finite() {
             return None;

@@ -14,15 +14,16 @@ use glam::DVec2;
 ///   inward where it arrives from inside (a concave shape's re-entry, seen from an inside
 ///   origin, is outward again);
 /// - at a vertex, the normal is that of the adjacent edge whose normal (on that side) faces
-///   the ray strictly; when both do (the ray passes through the vertex), the edge ending at the
-///   vertex (edge `i - 1` at vertex `i`); when neither does, the edge lying along the ray;
+///   the ray most (the smaller `normal · dir`, compared exactly); on a tie, the edge ending at
+///   the vertex (edge `i - 1` at vertex `i`);
 /// - a ray along an edge hits its nearer end, with the normal of the adjacent edge it enters
 ///   through; with the origin inside the edge, at t = 0, with that edge's outward normal
 ///   whichever way the ray runs;
 /// - a ray parallel to an edge but off its line does not hit that edge.
 ///
-/// These choices use exact signs only, so they do not change when the scene is scaled, moved
-/// or mapped by any affine map (see [`RayCast2::cast_transformed`]).
+/// These choices are exact, so they do not change when the scene is moved or scaled exactly
+/// (by a power of two). "Faces most" compares angles, which a non-uniform scale changes: see
+/// [`RayCast2::cast_transformed`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Polygon {
     vertices: Vec<DVec2>,

@@ -7,7 +7,7 @@
 //! side of the boundary the ray comes from, and so which normal faces it, is decided from the
 //! same exact signs.
 
-use crate::exact::orient;
+use crate::exact::{compare_facing, orient};
 use crate::line::{Estimate, RayLine};
 use crate::{CastInput, Hit2, Inside};
 use glam::DVec2;
@@ -125,9 +125,10 @@ fn arriving_from(first: Toward, second: Toward, turn: i8) -> Location {
 /// - the side: the outward normal if the ray arrives at the contact from outside the shape or
 ///   along its boundary, the inward one if it arrives from inside;
 /// - an edge crossed in its interior gives its own normal;
-/// - at a vertex, the adjacent edge whose normal on that side faces the ray strictly
-///   (`normal · dir < 0`), the edge ending at the vertex when both do, and the edge lying along
-///   the ray (`normal · dir = 0`) when neither does.
+/// - at a vertex, of the two adjacent edges' normals on that side, the one facing the ray
+///   most (the smaller `normal · dir`, compared exactly), the edge ending at the vertex on a
+///   tie; so the edge lying along the ray (`normal · dir = 0`) only when the other does not
+///   face the ray.
 pub(crate) fn cast_ring(
     ring: &Ring,
     input: &CastInput,
@@ -240,14 +241,20 @@ pub(crate) fn cast_ring(
                 // normal · dir has the sign of -w·sp for the outward normal of edge p (ending
                 // here) and of w·sq for that of edge i (starting here).
                 let (prev_faces, next_faces) = (sigma * w * sp > 0, -sigma * w * sj > 0);
-                let edge = if prev_faces {
-                    p
-                } else if next_faces {
-                    i
-                } else if sp == 0 {
-                    p
-                } else {
-                    i
+                let edge = match (prev_faces, next_faces) {
+                    // Both face the ray: the one facing it more, the ending edge on a tie.
+                    (true, true) => {
+                        let (a, b, c) = (vertices[p], vertices[i], vertices[j]);
+                        match compare_facing(ray.dir, a, b, b, c) {
+                            Ordering::Less => i,
+                            _ => p,
+                        }
+                    }
+                    (true, false) => p,
+                    (false, true) => i,
+                    // Neither strictly: the edge along the ray.
+                    (false, false) if sp == 0 => p,
+                    (false, false) => i,
                 };
                 let t = line.t_on_line(vertices[i]);
                 let hit = Hit2 {

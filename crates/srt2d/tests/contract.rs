@@ -222,38 +222,66 @@ fn origin_inside_an_edge_along_it_gets_the_outward_normal_either_way() {
 }
 
 #[test]
-fn a_vertex_passed_through_takes_the_edge_ending_there() {
+fn a_vertex_passed_through_takes_the_edge_facing_the_ray_most_the_ending_one_on_a_tie() {
     let all = square().cast_all(&Ray2::new(v(-3.0, -3.0), v(1.0, 1.0)), f64::INFINITY);
     let got: Vec<(f64, Option<usize>, DVec2)> =
         all.iter().map(|h| (h.t, h.edge, h.normal)).collect();
-    // In at (-1, -1): edges 3 and 0 both face the ray, 3 ends there. Out at (1, 1): the
-    // inward normals of edges 1 and 2 both face it, 1 ends there.
+    // In at (-1, -1): edges 3 and 0 face the diagonal equally, 3 ends there. Out at (1, 1):
+    // the inward normals of edges 1 and 2 tie, 1 ends there.
     assert_eq!(
         got,
         vec![(2.0, Some(3), v(-1.0, 0.0)), (4.0, Some(1), v(-1.0, 0.0))]
     );
+    // A tall box's diagonal (1, 3): the bottom edge (normal · dir = -3) beats the left one
+    // (-1) going in; the top edge's inward normal (-3) beats the right one's (-1) going out.
+    let tall = Polygon::new(&[v(-1.0, -3.0), v(1.0, -3.0), v(1.0, 3.0), v(-1.0, 3.0)]).unwrap();
+    let steep = tall.cast_all(&Ray2::new(v(-2.0, -6.0), v(1.0, 3.0)), f64::INFINITY);
+    let got: Vec<(f64, Option<usize>, DVec2)> =
+        steep.iter().map(|h| (h.t, h.edge, h.normal)).collect();
+    assert_eq!(
+        got,
+        vec![(1.0, Some(0), v(0.0, -1.0)), (3.0, Some(2), v(0.0, -1.0))]
+    );
 }
 
 #[test]
-fn cast_transformed_under_non_uniform_scale_picks_the_edge_world_space_would() {
+fn cast_transformed_under_non_uniform_scale_picks_the_vertex_edge_in_shape_space() {
     let stretch = DAffine2::from_scale(v(3.0, 1.0));
-    let world_square =
+    let placed_square =
         Polygon::new(&[v(-3.0, -1.0), v(3.0, -1.0), v(3.0, 1.0), v(-3.0, 1.0)]).unwrap();
-    // Rays exact in both spaces: through corners (passing and grazing), along an edge.
+    // Through the corner (-3, -1) along (3, 3): in world space the left and bottom edges face
+    // it equally (the ending edge, 3, wins the tie); in shape space the ray is (1, 3), which
+    // the bottom edge (0) faces more. The shape-space choice is the answer.
+    let ray = Ray2::new(v(-6.0, -4.0), v(3.0, 3.0));
+    let placed = square()
+        .cast_transformed(&stretch, &CastInput::new(ray))
+        .unwrap();
+    assert_eq!(
+        (placed.t, placed.point, placed.edge),
+        (1.0, v(-3.0, -1.0), Some(0))
+    );
+    assert_eq!(
+        placed.normal,
+        v(0.0, -1.0),
+        "the bottom edge's world normal"
+    );
+    let world = placed_square.cast(&ray).unwrap();
+    assert_eq!(
+        (world.t, world.edge, world.normal),
+        (1.0, Some(3), v(-1.0, 0.0))
+    );
+    // Away from vertices, and where one edge alone faces the ray, both spaces agree.
     for (o, d) in [
-        (v(-6.0, -2.0), v(3.0, 1.0)),
         (v(-6.0, 0.0), v(3.0, 1.0)),
-        (v(-9.0, -4.0), v(3.0, 1.0)),
         (v(-6.0, 1.0), v(3.0, 0.0)),
-        (v(0.0, 4.0), v(3.0, -3.0)),
+        (v(-9.0, -4.0), v(3.0, 1.0)),
     ] {
         let ray = Ray2::new(o, d);
         let placed = square()
             .cast_transformed(&stretch, &CastInput::new(ray))
             .unwrap();
-        let world = world_square.cast(&ray).unwrap();
-        assert_eq!(placed.edge, world.edge, "{o} {d}");
-        assert_eq!(placed.t, world.t, "{o} {d}");
+        let world = placed_square.cast(&ray).unwrap();
+        assert_eq!((placed.edge, placed.t), (world.edge, world.t), "{o} {d}");
         assert!((placed.normal - world.normal).length() < 1e-15, "{o} {d}");
         assert!(placed.normal.dot(d) <= 0.0);
     }

@@ -200,7 +200,7 @@ fn ring_oracle(verts: &[DVec2], o: DVec2, d: DVec2) -> (Loc, Vec<Expect>, bool) 
                 y: e.x.clone(),
             }
         };
-        dot(&normal, &d).signum()
+        dot(&normal, &d)
     };
     let mut out = Vec::new();
     for (k, (t, kind, i)) in all.iter().enumerate() {
@@ -219,15 +219,27 @@ fn ring_oracle(verts: &[DVec2], o: DVec2, d: DVec2) -> (Loc, Vec<Expect>, bool) 
         let edge = match kind {
             0 | 2 => *i,
             _ => {
+                // The adjacent edge whose unit normal (on that side) has the smaller
+                // normal · dir, the ending edge on a tie: compare f / |e| through squares.
                 let prev_edge = (i + n - 1) % n;
-                if faces(prev_edge).is_negative() {
-                    prev_edge
-                } else if faces(*i).is_negative() {
+                let (fp, fi) = (faces(prev_edge), faces(*i));
+                let len2 = |edge: usize| {
+                    let e = sub(&vs[(edge + 1) % n], &vs[edge]);
+                    dot(&e, &e)
+                };
+                let key = |f: &Q, l: Q| {
+                    // sign(f) · f² / l, compared without square roots.
+                    let m = f * f / l;
+                    if f.is_negative() {
+                        -m
+                    } else {
+                        m
+                    }
+                };
+                if key(&fi, len2(*i)) < key(&fp, len2(prev_edge)) {
                     *i
-                } else if faces(prev_edge).is_zero() {
-                    prev_edge
                 } else {
-                    *i
+                    prev_edge
                 }
             }
         };

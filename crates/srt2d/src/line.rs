@@ -62,7 +62,8 @@ impl RayLine {
     #[inline]
     pub fn order(&self, p: DVec2, q: DVec2) -> Ordering {
         let k = self.axis;
-        let o = p[k].total_cmp(&q[k]);
+        // partial_cmp: -0.0 and 0.0 are the same coordinate.
+        let o = p[k].partial_cmp(&q[k]).unwrap_or(Ordering::Equal);
         if self.dir[k] > 0.0 {
             o
         } else {

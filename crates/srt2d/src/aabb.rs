@@ -1,5 +1,5 @@
 use crate::ring::{cast_ring, Ring};
-use crate::{in_range2, CastInput, Hit2, RayCast2, ShapeError};
+use crate::{in_range2, CastInput, Hit2, ShapeError};
 use glam::DVec2;
 
 /// An axis-aligned box, traced as the counter-clockwise polygon of its corners, so it follows
@@ -54,15 +54,6 @@ impl Aabb {
     }
 }
 
-impl RayCast2 for Aabb {
-    fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
-        if !input.is_usable() {
-            return None;
-        }
-        self.cast_usable(input, crossings)
-    }
-}
-
 impl Aabb {
     /// [`RayCast2::cast_input`] for a usable input (the `World` checks the ray once).
     pub(crate) fn cast_usable(
@@ -83,6 +74,7 @@ impl Aabb {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::RayCast2;
     use crate::{Inside, Ray2};
 
     fn v(x: f64, y: f64) -> DVec2 {

@@ -1,5 +1,5 @@
 use crate::exact::{cross_value, diff};
-use crate::{in_range, in_range2, CastInput, Hit2, Inside, RayCast2, ShapeError};
+use crate::{in_range, in_range2, CastInput, Hit2, Inside, ShapeError};
 use glam::DVec2;
 
 /// A circle (a disc when solid).
@@ -36,15 +36,6 @@ impl Circle {
     /// The radius.
     pub fn radius(&self) -> f64 {
         self.radius
-    }
-}
-
-impl RayCast2 for Circle {
-    fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
-        if !input.is_usable() {
-            return None;
-        }
-        self.cast_usable(input, crossings)
     }
 }
 
@@ -125,6 +116,7 @@ impl Circle {
 mod tests {
     use super::*;
     use crate::Ray2;
+    use crate::RayCast2;
 
     fn v(x: f64, y: f64) -> DVec2 {
         DVec2::new(x, y)

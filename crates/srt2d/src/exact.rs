@@ -137,12 +137,12 @@ fn cross_expansion(uh: DVec2, ul: DVec2, vh: DVec2, vl: DVec2) -> Expansion {
     e
 }
 
-/// The exact sign of `d × (p - o)`: positive when `p` is left of the line through `o` along
-/// `d`. Nothing is rounded into the line: not `o + d`, which may equal `o`.
+/// The exact sign of `u × v`, `u` and `v` the rounded values of exact quantities that
+/// `exact` gives as an expansion: Shewchuk's first-stage filter, then the expansion.
 #[inline]
-pub(crate) fn side(d: DVec2, o: DVec2, p: DVec2) -> i8 {
-    let l = d.x * (p.y - o.y);
-    let r = d.y * (p.x - o.x);
+fn cross_sign(u: DVec2, v: DVec2, exact: impl FnOnce() -> Expansion) -> i8 {
+    let l = u.x * v.y;
+    let r = u.y * v.x;
     let det = l - r;
     let bound = CROSS_ERROR * (l.abs() + r.abs());
     if det > bound {
@@ -153,29 +153,28 @@ pub(crate) fn side(d: DVec2, o: DVec2, p: DVec2) -> i8 {
         // Both products are exactly zero (no underflow in range), so is the determinant.
         0
     } else {
-        let (wh, wl) = diff(p, o);
-        cross_expansion(d, DVec2::ZERO, wh, wl).sign()
+        exact().sign()
     }
+}
+
+/// The exact sign of `d × (p - o)`: positive when `p` is left of the line through `o` along
+/// `d`. Nothing is rounded into the line: not `o + d`, which may equal `o`.
+#[inline]
+pub(crate) fn side(d: DVec2, o: DVec2, p: DVec2) -> i8 {
+    cross_sign(d, p - o, || {
+        let (wh, wl) = diff(p, o);
+        cross_expansion(d, DVec2::ZERO, wh, wl)
+    })
 }
 
 /// The exact sign of `(b - a) × (p - a)`: positive when `a`, `b`, `p` turn counter-clockwise.
 #[inline]
 pub(crate) fn orient(a: DVec2, b: DVec2, p: DVec2) -> i8 {
-    let l = (b.x - a.x) * (p.y - a.y);
-    let r = (b.y - a.y) * (p.x - a.x);
-    let det = l - r;
-    let bound = CROSS_ERROR * (l.abs() + r.abs());
-    if det > bound {
-        1
-    } else if -det > bound {
-        -1
-    } else if bound == 0.0 {
-        0
-    } else {
+    cross_sign(b - a, p - a, || {
         let (uh, ul) = diff(b, a);
         let (vh, vl) = diff(p, a);
-        cross_expansion(uh, ul, vh, vl).sign()
-    }
+        cross_expansion(uh, ul, vh, vl)
+    })
 }
 
 /// `u × v` for `u = uh + ul`, `v = vh + vl` (exact differences), with the exact sign and a

@@ -244,6 +244,22 @@ impl std::fmt::Display for ShapeError {
 
 impl std::error::Error for ShapeError {}
 
+/// `RayCast2` for the shapes: the input checked once, then the shape's own cast.
+macro_rules! checked_ray_cast {
+    ($($shape:ty),*) => {$(
+        impl RayCast2 for $shape {
+            fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
+                if !input.is_usable() {
+                    return None;
+                }
+                self.cast_usable(input, crossings)
+            }
+        }
+    )*};
+}
+
+checked_ray_cast!(Segment, Polygon, Circle, Aabb);
+
 /// Ray casting, with one required method and the rest provided (parry's `RayCast`).
 pub trait RayCast2 {
     /// The first contact for `input`. When `crossings` is given, every contact of the ray with

@@ -1,6 +1,6 @@
 use crate::exact::orient;
 use crate::ring::{cast_ring, turns, Ring};
-use crate::{in_range2, CastInput, Hit2, RayCast2, ShapeError};
+use crate::{in_range2, CastInput, Hit2, ShapeError};
 use glam::DVec2;
 
 /// A simple polygon, convex or concave, in either winding (detected at construction; the
@@ -190,15 +190,6 @@ fn folds_back(p: DVec2, shared: DVec2, q: DVec2) -> bool {
     along(p) * along(q) > 0
 }
 
-impl RayCast2 for Polygon {
-    fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
-        if !input.is_usable() {
-            return None;
-        }
-        self.cast_usable(input, crossings)
-    }
-}
-
 impl Polygon {
     /// [`RayCast2::cast_input`] for a usable input (the `World` checks the ray once).
     pub(crate) fn cast_usable(
@@ -219,6 +210,7 @@ impl Polygon {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::RayCast2;
     use crate::{Inside, Ray2};
 
     fn v(x: f64, y: f64) -> DVec2 {
@@ -440,7 +432,7 @@ mod tests {
 #[cfg(test)]
 mod transformed {
     use super::*;
-    use crate::{CastInput, Ray2};
+    use crate::{CastInput, Ray2, RayCast2};
     use glam::DAffine2;
 
     #[test]

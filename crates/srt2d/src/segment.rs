@@ -1,5 +1,5 @@
 use crate::line::{Estimate, RayLine};
-use crate::{in_range2, CastInput, Hit2, RayCast2, ShapeError};
+use crate::{in_range2, CastInput, Hit2, ShapeError};
 use glam::DVec2;
 use std::cmp::Ordering;
 
@@ -70,15 +70,6 @@ impl Segment {
     }
 }
 
-impl RayCast2 for Segment {
-    fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
-        if !input.is_usable() {
-            return None;
-        }
-        self.cast_usable(input, crossings)
-    }
-}
-
 impl Segment {
     /// [`RayCast2::cast_input`] for a usable input (the `World` checks the ray once).
     pub(crate) fn cast_usable(
@@ -142,6 +133,7 @@ impl Segment {
 mod tests {
     use super::*;
     use crate::Ray2;
+    use crate::RayCast2;
 
     fn v(x: f64, y: f64) -> DVec2 {
         DVec2::new(x, y)

@@ -394,6 +394,14 @@ fn check_ring(
     }
 }
 
+/// The bounding box of `verts` as (min, max).
+fn bounds(verts: &[DVec2]) -> (DVec2, DVec2) {
+    verts.iter().fold(
+        (DVec2::splat(f64::INFINITY), DVec2::splat(f64::NEG_INFINITY)),
+        |(lo, hi), &q| (lo.min(q), hi.max(q)),
+    )
+}
+
 /// A star-shaped polygon with integer vertices around `center` (concave for most draws).
 fn star(rng: &mut Rng, center: DVec2, radius: f64) -> Option<Vec<DVec2>> {
     let n = rng.int(3, 11) as usize;
@@ -425,12 +433,7 @@ fn hard_ray(rng: &mut Rng, verts: &[DVec2], inside_point: Option<DVec2>) -> Ray2
     let n = verts.len();
     let k = rng.int(0, n as i64 - 1) as usize;
     let (v, next) = (verts[k], verts[(k + 1) % n]);
-    let lo = verts
-        .iter()
-        .fold(DVec2::splat(f64::INFINITY), |m, &q| m.min(q));
-    let hi = verts
-        .iter()
-        .fold(DVec2::splat(f64::NEG_INFINITY), |m, &q| m.max(q));
+    let (lo, hi) = bounds(verts);
     let span = (hi - lo).max_element();
     let random_origin = |rng: &mut Rng| {
         inside_point.unwrap_or_else(|| {
@@ -536,12 +539,7 @@ fn polygons_agree_with_the_exact_oracle() {
         };
         let inside_point = (rng.int(0, 2) == 0).then(|| {
             // A full-mantissa point inside (the oracle says), or none.
-            let lo = verts
-                .iter()
-                .fold(DVec2::splat(f64::INFINITY), |m, &q| m.min(q));
-            let hi = verts
-                .iter()
-                .fold(DVec2::splat(f64::NEG_INFINITY), |m, &q| m.max(q));
+            let (lo, hi) = bounds(&verts);
             let vs: Vec<P> = verts.iter().map(|&v| p(v)).collect();
             (0..20)
                 .map(|_| DVec2::new(rng.range(lo.x, hi.x), rng.range(lo.y, hi.y)))

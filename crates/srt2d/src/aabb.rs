@@ -52,9 +52,7 @@ impl Aabb {
             DVec2::new(self.min.x, self.max.y),
         ]
     }
-}
 
-impl Aabb {
     /// [`RayCast2::cast_input`] for a usable input (the `World` checks the ray once).
     pub(crate) fn cast_usable(
         &self,

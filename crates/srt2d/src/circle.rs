@@ -37,9 +37,7 @@ impl Circle {
     pub fn radius(&self) -> f64 {
         self.radius
     }
-}
 
-impl Circle {
     /// [`RayCast2::cast_input`] for a usable input (the `World` checks the ray once).
     pub(crate) fn cast_usable(
         &self,
@@ -115,8 +113,7 @@ impl Circle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Ray2;
-    use crate::RayCast2;
+    use crate::{Ray2, RayCast2};
 
     fn v(x: f64, y: f64) -> DVec2 {
         DVec2::new(x, y)

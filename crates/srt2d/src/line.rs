@@ -134,3 +134,10 @@ pub(crate) struct Estimate {
     pub t: f64,
     pub error: f64,
 }
+
+impl Estimate {
+    /// The smallest `t` it allows, with a margin (`-∞` for an unbounded error).
+    pub fn lower(&self) -> f64 {
+        self.t - self.error * 2.0
+    }
+}

@@ -83,11 +83,6 @@ pub(crate) fn turns(vertices: &[DVec2], counter_clockwise: bool) -> Vec<i8> {
         .collect()
 }
 
-/// The smallest `t` an estimate allows, with a margin.
-fn lower(e: &Estimate) -> f64 {
-    e.t - e.error * 2.0
-}
-
 /// Where a neighbour of a vertex on the line lies, seen from that vertex.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 enum Toward {
@@ -214,7 +209,7 @@ pub(crate) fn cast_ring(
             let Some(estimate) = line.crossing_estimate(vertices[i], vertices[j], sj) else {
                 continue;
             };
-            if lower(&estimate) > t_max {
+            if estimate.lower() > t_max {
                 continue;
             }
             // Without a list, crossings wait until all are known and only those that may be
@@ -279,10 +274,10 @@ pub(crate) fn cast_ring(
         }
     }
     let waiting = &mut pending[..pending_len];
-    waiting.sort_by(|a, b| lower(&a.0).total_cmp(&lower(&b.0)));
+    waiting.sort_by(|a, b| a.0.lower().total_cmp(&b.0.lower()));
     for &(estimate, i) in waiting.iter() {
         // Past the best by more than both errors: certainly later.
-        if best.is_some_and(|b| lower(&estimate) > b.t + b.t * (16.0 * f64::EPSILON)) {
+        if best.is_some_and(|b| estimate.lower() > b.t + b.t * (16.0 * f64::EPSILON)) {
             break;
         }
         if let Some(hit) = crossing_hit(i, estimate) {

@@ -1,4 +1,4 @@
-use crate::line::{Estimate, RayLine};
+use crate::line::RayLine;
 use crate::{in_range2, CastInput, Hit2, ShapeError};
 use glam::DVec2;
 use std::cmp::Ordering;
@@ -68,9 +68,7 @@ impl Segment {
             edge: Some(0),
         }
     }
-}
 
-impl Segment {
     /// [`RayCast2::cast_input`] for a usable input (the `World` checks the ray once).
     pub(crate) fn cast_usable(
         &self,
@@ -110,14 +108,13 @@ impl Segment {
             }
         } else if sa != sb {
             // The quick estimate rejects crossings behind the origin or beyond t_max.
-            let beyond = |e: Estimate| e.t - 2.0 * e.error > input.t_max;
-            let exact_t = match line.crossing_estimate(self.a, self.b, sb) {
+            let t = match line.crossing_estimate(self.a, self.b, sb) {
                 None => None,
-                Some(e) if beyond(e) => None,
+                Some(e) if e.lower() > input.t_max => None,
                 Some(e) if e.error == 0.0 => Some(e.t),
                 Some(_) => line.crossing(self.a, self.b, sb),
             };
-            if let Some(t) = exact_t {
+            if let Some(t) = t {
                 let point = if t == 0.0 { ray.origin } else { ray.at(t) };
                 found[0] = Some(Self::hit(t, point, self.normal, sb > 0)).filter(within);
             }
@@ -132,8 +129,7 @@ impl Segment {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Ray2;
-    use crate::RayCast2;
+    use crate::{Ray2, RayCast2};
 
     fn v(x: f64, y: f64) -> DVec2 {
         DVec2::new(x, y)

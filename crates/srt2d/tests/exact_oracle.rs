@@ -9,7 +9,8 @@
 //! exactly along edges from full-mantissa origins, directions far below an ulp of the origin,
 //! origins inside concave polygons, on vertices and inside edges, axis-aligned `World`
 //! queries along box sides, and all of it scaled by powers of two to the ends of the supported
-//! range. `SRT2D_ORACLE_CASES` sets the number of cases per family (default 400).
+//! range. `SRT2D_ORACLE_CASES` sets the number of cases per family (default 400),
+//! `SRT2D_ORACLE_SEED` draws other cases.
 
 use glam::DVec2;
 use num_bigint::BigInt;
@@ -94,6 +95,15 @@ impl Rng {
         let step = 2f64.powi(e - bits as i32 + 1);
         (x / step).round() * step
     }
+}
+
+/// The generator for a family, reseeded by `SRT2D_ORACLE_SEED` for a fresh draw.
+fn rng(family: u64) -> Rng {
+    let seed = std::env::var("SRT2D_ORACLE_SEED")
+        .ok()
+        .and_then(|s| s.parse::<u64>().ok())
+        .unwrap_or(0);
+    Rng(family ^ seed.wrapping_mul(0x9e37_79b9_7f4a_7c15))
 }
 
 fn cases() -> usize {
@@ -529,7 +539,7 @@ fn scaled(verts: &[DVec2], ray: Ray2, k: i32) -> (Vec<DVec2>, Ray2) {
 
 #[test]
 fn polygons_agree_with_the_exact_oracle() {
-    let mut rng = Rng(8);
+    let mut rng = rng(8);
     let mut tally = Tally::default();
     for _ in 0..cases() {
         let center = DVec2::new(rng.range(-9000.0, 9000.0), rng.range(-9000.0, 9000.0));
@@ -572,7 +582,7 @@ fn polygons_agree_with_the_exact_oracle() {
 
 #[test]
 fn boxes_agree_with_the_exact_oracle() {
-    let mut rng = Rng(88);
+    let mut rng = rng(88);
     let mut tally = Tally::default();
     for _ in 0..cases() {
         let min = DVec2::new(rng.int(-50, 50) as f64, rng.int(-50, 50) as f64);
@@ -629,7 +639,7 @@ fn segment_oracle(a: DVec2, b: DVec2, o: DVec2, d: DVec2) -> Vec<(Q, bool)> {
 
 #[test]
 fn segments_agree_with_the_exact_oracle() {
-    let mut rng = Rng(888);
+    let mut rng = rng(888);
     let mut tally = Tally::default();
     for _ in 0..cases() {
         let a = DVec2::new(rng.int(-9000, 9000) as f64, rng.int(-9000, 9000) as f64);
@@ -679,7 +689,7 @@ fn segments_agree_with_the_exact_oracle() {
 /// (each checked against the oracle by the tests above), with no subtree lost.
 #[test]
 fn world_axis_aligned_queries_agree_with_brute_force() {
-    let mut rng = Rng(8888);
+    let mut rng = rng(8888);
     let mut tally = Tally::default();
     for _ in 0..cases().div_ceil(8) {
         let mut shapes = Vec::new();

@@ -179,11 +179,11 @@ impl World {
             (t0.min(t1), t0.max(t1))
         };
         // The signs of the bounds are exact (rounded differences keep their sign): a
-        // negative `far` is a box behind the origin, and widening a non-negative bound is a
-        // scaling, which keeps infinities.
-        let near = lo.max_element().max(0.0) * (1.0 - SLACK);
-        let far = hi.min_element().min(t_max) * (1.0 + SLACK);
-        (near <= far).then_some(near)
+        // negative `far` is a box behind the origin. Widening the non-negative bounds apart
+        // is one scaling, which keeps infinities: near (1 - 2 SLACK) <= far.
+        let near = lo.max_element().max(0.0);
+        let far = hi.min_element().min(t_max);
+        (near * (1.0 - 2.0 * SLACK) <= far).then_some(near)
     }
 
     /// Visits the shapes whose boxes the ray meets, nearer boxes first, while `visit` returns

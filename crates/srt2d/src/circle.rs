@@ -1,4 +1,5 @@
-use crate::{CastInput, Hit2, Inside, RayCast2, ShapeError};
+use crate::exact::{cross_value, diff};
+use crate::{in_range, in_range2, CastInput, Hit2, Inside, ShapeError};
 use glam::DVec2;
 
 /// A circle (a disc when solid).
@@ -12,10 +13,14 @@ pub struct Circle {
 }
 
 impl Circle {
-    /// A circle; fails for a radius that is not positive and finite, or a non-finite centre.
+    /// A circle; fails for a radius that is not positive and finite, a non-finite centre, or
+    /// either outside the supported range ([`crate::in_range`]).
     pub fn new(center: DVec2, radius: f64) -> Result<Self, ShapeError> {
         if !center.is_finite() || !radius.is_finite() {
             return Err(ShapeError::NotFinite);
+        }
+        if !in_range2(center) || !in_range(radius) {
+            return Err(ShapeError::OutOfRange);
         }
         if !(radius > 0.0) {
             return Err(ShapeError::ZeroArea);
@@ -32,26 +37,30 @@ impl Circle {
     pub fn radius(&self) -> f64 {
         self.radius
     }
-}
 
-impl RayCast2 for Circle {
-    fn cast_input(&self, input: &CastInput, crossings: Option<&mut Vec<Hit2>>) -> Option<Hit2> {
+    /// [`RayCast2::cast_input`] for a usable input (the `World` checks the ray once).
+    pub(crate) fn cast_usable(
+        &self,
+        input: &CastInput,
+        crossings: Option<&mut Vec<Hit2>>,
+    ) -> Option<Hit2> {
         let ray = input.ray;
-        if !ray.is_valid() || !(input.t_max >= 0.0) {
-            return None;
-        }
         let f = ray.origin - self.center;
         let a = ray.dir.length_squared();
         let h = f.dot(ray.dir);
-        // Without cancellation: r² - |f⊥|², f⊥ the part of f across the ray.
-        let perp = (f - ray.dir * (h / a)).length();
+        // The centre's distance from the ray's line, |d × (c - o)| / |d|, with the cross
+        // product accurate to an ulp (so a tangent is decided to an ulp of the radius, not of
+        // the distance to the origin), then r² - perp² without cancellation.
+        let (wh, wl) = diff(self.center, ray.origin);
+        let perp = cross_value(ray.dir, DVec2::ZERO, wh, wl).abs() / a.sqrt();
         let r = self.radius;
         let disc = (r - perp) * (r + perp);
         if disc < 0.0 {
             return None;
         }
         let c = (f.length() - r) * (f.length() + r);
-        let q = -(h + h.signum() * (a * disc).sqrt());
+        // sqrt(a) sqrt(disc), not sqrt(a disc), which overflows in the upper range.
+        let q = -(h + h.signum() * (a.sqrt() * disc.sqrt()));
         let (t0, t1) = if q == 0.0 {
             (0.0, 0.0)
         } else {
@@ -62,7 +71,7 @@ impl RayCast2 for Circle {
             let point = ray.at(t);
             let n = (point - self.center).normalize();
             Hit2 {
-                t,
+                t: t + 0.0,
                 point,
                 normal: if inward { -n } else { n },
                 edge: None,
@@ -104,7 +113,7 @@ impl RayCast2 for Circle {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::Ray2;
+    use crate::{Ray2, RayCast2};
 
     fn v(x: f64, y: f64) -> DVec2 {
         DVec2::new(x, y)
@@ -141,6 +150,29 @@ mod tests {
         assert!(c
             .cast_input(&CastInput::new(ray).with_inside(Inside::Miss), None)
             .is_none());
+    }
+
+    #[test]
+    fn tangency_is_decided_to_the_radius_not_the_distance() {
+        // From 1e10 away a distance computed from f = origin - centre is off by ~1e-6; the
+        // cross product keeps the error at an ulp of the radius.
+        let c = Circle::new(v(0.0, 0.0), 1.0).unwrap();
+        assert!(c
+            .cast(&Ray2::new(v(-1e10, 1.0 + 1e-12), v(1.0, 0.0)))
+            .is_none());
+        let tangent = c.cast(&Ray2::new(v(-1e10, 1.0), v(1.0, 0.0))).unwrap();
+        assert!((tangent.point - v(0.0, 1.0)).length() < 1e-5);
+        assert_eq!(tangent.t, 1e10);
+        // So the World's padded box of the circle holds every hit the circle reports.
+        let world = crate::World::new(vec![crate::Shape2::Circle(c)]);
+        for y in [1.0, 1.0 - 1e-15, 1.0 + 1e-15, -1.0] {
+            let ray = Ray2::new(v(-1e10, y), v(1.0, 0.0));
+            assert_eq!(
+                world.cast_closest(&ray, f64::INFINITY).map(|h| h.1),
+                c.cast(&ray),
+                "{y}"
+            );
+        }
     }
 
     #[test]

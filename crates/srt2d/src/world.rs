@@ -16,7 +16,7 @@
 //! ```
 
 use crate::{Aabb, CastInput, Circle, Hit2, Polygon, Ray2, RayCast2, Segment};
-use glam::DVec2;
+use glam::{BVec2, DVec2};
 
 /// A shape in a world (a closed set of kinds, dispatched by `match`).
 #[derive(Clone, Debug, PartialEq)]
@@ -37,8 +37,27 @@ impl Shape2 {
         match self {
             Shape2::Segment(s) => (s.a().min(s.b()), s.a().max(s.b())),
             Shape2::Polygon(p) => p.bounds(),
-            Shape2::Circle(c) => (c.center() - c.radius(), c.center() + c.radius()),
+            Shape2::Circle(c) => {
+                // Widened past the rounding of centre ± radius and of the cast's tangency test.
+                let pad = (c.center().abs().max_element() + c.radius()) * (64.0 * f64::EPSILON);
+                (
+                    c.center() - (c.radius() + pad),
+                    c.center() + (c.radius() + pad),
+                )
+            }
             Shape2::Aabb(b) => (b.min(), b.max()),
+        }
+    }
+}
+
+impl Shape2 {
+    /// The first contact for a usable input, without checking it again.
+    fn cast_usable(&self, input: &CastInput) -> Option<Hit2> {
+        match self {
+            Shape2::Segment(s) => s.cast_usable(input, None),
+            Shape2::Polygon(p) => p.cast_usable(input, None),
+            Shape2::Circle(c) => c.cast_usable(input, None),
+            Shape2::Aabb(b) => b.cast_usable(input, None),
         }
     }
 }
@@ -139,28 +158,46 @@ impl World {
         &self.shapes
     }
 
-    /// Slab test of the ray against a node's box within [0, t_max] (closed).
+    /// Slab test of the ray against a node's box within `[0, t_max]`, closed and conservative:
+    /// it never drops a box the ray touches. An axis the ray does not move along (`flat`)
+    /// is an exact interval test of the origin's coordinate, whatever `0 × ∞` gave. The other
+    /// bounds are widened past their rounding, and past that of the shapes' own `t`, so a hit
+    /// a shape would report at or before `t_max` is never pruned.
     #[inline]
-    fn box_entry(node: &Node, origin: DVec2, inv: DVec2, t_max: f64) -> Option<f64> {
+    fn box_entry(node: &Node, origin: DVec2, inv: DVec2, flat: BVec2, t_max: f64) -> Option<f64> {
+        const SLACK: f64 = 64.0 * f64::EPSILON;
         let t0 = (node.min - origin) * inv;
         let t1 = (node.max - origin) * inv;
-        let near = t0.min(t1).max_element().max(0.0);
-        // Widened a little so that rounding never loses a touching contact.
-        let far = t0.max(t1).min_element() * (1.0 + 4.0 * f64::EPSILON);
-        (near <= far.min(t_max)).then_some(near)
+        let (lo, hi) = if flat.any() {
+            let within = origin.cmpge(node.min) & origin.cmple(node.max);
+            let open = DVec2::select(within, DVec2::INFINITY, DVec2::NEG_INFINITY);
+            (
+                DVec2::select(flat, -open, t0.min(t1)),
+                DVec2::select(flat, open, t0.max(t1)),
+            )
+        } else {
+            (t0.min(t1), t0.max(t1))
+        };
+        // The signs of the bounds are exact (rounded differences keep their sign): a
+        // negative `far` is a box behind the origin. Widening the non-negative bounds apart
+        // is one scaling, which keeps infinities: near (1 - 2 SLACK) <= far.
+        let near = lo.max_element().max(0.0);
+        let far = hi.min_element().min(t_max);
+        (near * (1.0 - 2.0 * SLACK) <= far).then_some(near)
     }
 
     /// Visits the shapes whose boxes the ray meets, nearer boxes first, while `visit` returns
     /// a limit; the limit shrinks the search.
     fn traverse(&self, ray: &Ray2, mut t_max: f64, mut visit: impl FnMut(u32, f64) -> Option<f64>) {
-        if self.shapes.is_empty() || !ray.is_valid() {
+        if self.shapes.is_empty() || !CastInput::new(*ray).with_t_max(t_max).is_usable() {
             return;
         }
         let inv = ray.dir.recip();
+        let flat = ray.dir.cmpeq(DVec2::ZERO);
         let mut stack = vec![0u32];
         while let Some(n) = stack.pop() {
             let node = &self.nodes[n as usize];
-            if Self::box_entry(node, ray.origin, inv, t_max).is_none() {
+            if Self::box_entry(node, ray.origin, inv, flat, t_max).is_none() {
                 continue;
             }
             if node.count > 0 {
@@ -173,8 +210,8 @@ impl World {
                 }
             } else {
                 let (a, b) = (node.first, node.first + 1);
-                let ta = Self::box_entry(&self.nodes[a as usize], ray.origin, inv, t_max);
-                let tb = Self::box_entry(&self.nodes[b as usize], ray.origin, inv, t_max);
+                let ta = Self::box_entry(&self.nodes[a as usize], ray.origin, inv, flat, t_max);
+                let tb = Self::box_entry(&self.nodes[b as usize], ray.origin, inv, flat, t_max);
                 // Push the farther first so the nearer is visited first.
                 if ta.unwrap_or(f64::INFINITY) <= tb.unwrap_or(f64::INFINITY) {
                     stack.extend([b, a]);
@@ -190,7 +227,8 @@ impl World {
     pub fn cast_closest(&self, ray: &Ray2, t_max: f64) -> Option<(usize, Hit2)> {
         let mut best: Option<(usize, Hit2)> = None;
         self.traverse(ray, t_max, |id, limit| {
-            let hit = self.shapes[id as usize].cast_max(ray, limit)?;
+            let hit =
+                self.shapes[id as usize].cast_usable(&CastInput::new(*ray).with_t_max(limit))?;
             let better =
                 best.is_none_or(|(bid, b)| hit.t < b.t || (hit.t == b.t && (id as usize) < bid));
             if better {
@@ -211,7 +249,8 @@ impl World {
         mut callback: impl FnMut(usize, &Hit2) -> Control,
     ) {
         self.traverse(ray, t_max, |id, limit| {
-            let hit = self.shapes[id as usize].cast_max(ray, limit)?;
+            let hit =
+                self.shapes[id as usize].cast_usable(&CastInput::new(*ray).with_t_max(limit))?;
             match callback(id as usize, &hit) {
                 Control::Continue => None,
                 Control::Stop => Some(-1.0),

@@ -21,6 +21,7 @@ mod context;
 pub mod demo;
 mod enums;
 mod error;
+pub mod original;
 mod sink;
 
 pub use context::{ApiResult, Context, MAX_LIGHTS, MAX_STACK_DEPTH};

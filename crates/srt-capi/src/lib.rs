@@ -20,6 +20,10 @@
 
 pub mod window;
 
+/// cbindgen:ignore
+/// The original C SRT's names that `srt.h` lacks (declared by the headers in include/compat).
+mod compat;
+
 use srt_api::{ApiError, Context, SuperSamplingMode};
 use srt_core::image::{quantize, Image, PngOptions};
 use srt_core::math::{Real, Rgba, Vec3, Vec4};

@@ -110,7 +110,7 @@ pub fn polygon(r: &Ray, v: &[Vector3], n: &Vector3, d: Real) -> Option<Hit> {
     }
     let side = n.to_vec3().dot(r.origin.to_vec3()) - d;
     let normal = if side < 0.0 {
-        vector::mult(n, -1.0)
+        vector::sub(&vector::ZERO, n) // 0 − n: no negative zeros
     } else {
         *n
     };
@@ -243,6 +243,7 @@ mod tests {
         let n = Vector3::new(0.0, 1.0, 0.0);
         let below = polygon(&ray([0.0, -2.0, 0.0], [0.0, 1.0, 0.0]), &v, &n, 2.6).unwrap();
         assert_eq!(below.normal, Vector3::new(0.0, -1.0, 0.0));
+        assert!(below.normal.x.is_sign_positive());
         assert!((below.t - 4.6).abs() < 1e-6);
         let above = polygon(&ray([0.0, 5.0, 0.0], [0.0, -1.0, 0.0]), &v, &n, 2.6).unwrap();
         assert_eq!(above.normal, n);

@@ -10,6 +10,7 @@ use srt_api::ApiError;
 use srt_core::image::Image;
 use srt_core::material::Material;
 use std::ffi::{c_char, c_int};
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Mutex;
 
 // ----- pointer forms ------------------------------------------------------------------------
@@ -324,9 +325,14 @@ pub extern "C" fn srtCompat_PaintBuffer() {
 /// `SDL_QUIT`, SDL 1.2's value.
 const SDL_QUIT: u8 = 12;
 
+/// Whether the last poll after the window closed delivered `SDL_QUIT`.
+static QUIT_DELIVERED: AtomicBool = AtomicBool::new(false);
+
 /// `SDL_PollEvent` of the shim `SDL/SDL.h`: services the window (`srtPollEvents`, paced at 60
-/// frames a second); 0 while it is open, then `SDL_QUIT` in `event->type` and 1 on this and
-/// every later call, at once when headless.
+/// frames a second) and returns 0 while it is open. Once it is closed (at once when headless)
+/// calls alternate: 1 with `SDL_QUIT` in `event->type`, then 0 (no event pending), and so on,
+/// so that both the usual `while (SDL_PollEvent(&e))` drain loop and a loop that waits for a
+/// later `SDL_QUIT` end.
 ///
 /// # Safety
 /// `event` is null or points to an `SDL_Event` (its first byte is the type).
@@ -336,6 +342,10 @@ pub unsafe extern "C" fn srtCompat_SDL_PollEvent(event: *mut u8) -> c_int {
     if crate::srtWindowOpen() != 0 {
         return 0;
     }
+    // Each quit is followed by one empty poll, as when SDL's queue has been drained.
+    if QUIT_DELIVERED.fetch_xor(true, Ordering::Relaxed) {
+        return 0;
+    }
     if !event.is_null() {
         // SAFETY: the caller promises an SDL_Event, whose first member is `Uint8 type`.
         unsafe { event.write(SDL_QUIT) };
@@ -343,6 +353,20 @@ pub unsafe extern "C" fn srtCompat_SDL_PollEvent(event: *mut u8) -> c_int {
     1
 }
 
-/// `SDL_Quit` of the shim: nothing to do (the window goes with the process).
+/// `SDL_Quit` of the shim. The window goes with the process; when the environment variable
+/// `SRT_SAVE_ON_QUIT` names a `.png`, `.ppm` or `.pfm` file, the framebuffer is saved there
+/// first (as `srtSaveImage` saves it), so that an unchanged old program run headless leaves
+/// its picture behind.
 #[no_mangle]
-pub extern "C" fn srtCompat_SDL_Quit() {}
+pub extern "C" fn srtCompat_SDL_Quit() {
+    let Some(path) = std::env::var_os("SRT_SAVE_ON_QUIT") else {
+        return;
+    };
+    match std::ffi::CString::new(path.as_encoded_bytes()) {
+        // SAFETY: a NUL-terminated string that lives through the call.
+        Ok(p) => unsafe {
+            crate::srtSaveImage(p.as_ptr());
+        },
+        Err(_) => with_state(|s| s.record(ApiError::InvalidValue)),
+    }
+}

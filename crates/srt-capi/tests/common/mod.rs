@@ -104,3 +104,32 @@ pub fn build(name: &str, link: Link, dir: &Path) -> PathBuf {
     );
     exe
 }
+
+/// Compiles C `sources` (with `-std=<std>` and the include directories) into `exe`, linked
+/// against libsrt.a, warnings as errors.
+pub fn compile(sources: &[PathBuf], includes: &[PathBuf], std: &str, exe: &Path) {
+    let a = lib_dir().join("libsrt.a");
+    assert!(
+        a.exists(),
+        "{} is missing: cargo builds it with the tests",
+        a.display()
+    );
+    let mut cmd = Command::new(cc());
+    cmd.arg(format!("-std={std}"))
+        .args(["-Wall", "-Wextra", "-pedantic", "-Werror", "-O1"])
+        .args(precision_flags());
+    for dir in includes {
+        cmd.arg("-I").arg(dir);
+    }
+    cmd.args(sources)
+        .arg("-o")
+        .arg(exe)
+        .arg(a)
+        .args(["-lpthread", "-ldl", "-lm"]);
+    let out = cmd.output().expect("a C compiler (cc) runs");
+    assert!(
+        out.status.success(),
+        "{cmd:?} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}

@@ -132,19 +132,15 @@ pub extern "C" fn radiansToDegrees(radians: srtReal) -> srtReal {
 
 // ----- srtVector.h ----------------------------------------------------------------------------
 
-/// Applies `f` to two vectors read through pointers (zero if either is null).
+/// Applies `f` to two values read through pointers (the default result if either is null).
 ///
 /// # Safety
 /// Both are null or valid.
-unsafe fn vec2(
-    a: *const Vector3,
-    b: *const Vector3,
-    f: impl FnOnce(&Vector3, &Vector3) -> Vector3,
-) -> Vector3 {
+unsafe fn both<T: Copy, R: Default>(a: *const T, b: *const T, f: impl FnOnce(&T, &T) -> R) -> R {
     // SAFETY: forwarded.
     match unsafe { (read(a), read(b)) } {
         (Some(a), Some(b)) => f(&a, &b),
-        _ => Vector3::default(),
+        _ => R::default(),
     }
 }
 
@@ -155,7 +151,7 @@ unsafe fn vec2(
 #[no_mangle]
 pub unsafe extern "C" fn srtVec3_Add(a: *const Vector3, b: *const Vector3) -> Vector3 {
     // SAFETY: forwarded.
-    unsafe { vec2(a, b, vector::add) }
+    unsafe { both(a, b, vector::add) }
 }
 
 /// `srtVec3_Sub`: a − b.
@@ -165,7 +161,7 @@ pub unsafe extern "C" fn srtVec3_Add(a: *const Vector3, b: *const Vector3) -> Ve
 #[no_mangle]
 pub unsafe extern "C" fn srtVec3_Sub(a: *const Vector3, b: *const Vector3) -> Vector3 {
     // SAFETY: forwarded.
-    unsafe { vec2(a, b, vector::sub) }
+    unsafe { both(a, b, vector::sub) }
 }
 
 /// `srtVec3_Cross`: right-handed.
@@ -175,7 +171,7 @@ pub unsafe extern "C" fn srtVec3_Sub(a: *const Vector3, b: *const Vector3) -> Ve
 #[no_mangle]
 pub unsafe extern "C" fn srtVec3_Cross(u: *const Vector3, v: *const Vector3) -> Vector3 {
     // SAFETY: forwarded.
-    unsafe { vec2(u, v, vector::cross) }
+    unsafe { both(u, v, vector::cross) }
 }
 
 /// `srtVec3_Reflect`: v − 2(v·n)n.
@@ -185,7 +181,7 @@ pub unsafe extern "C" fn srtVec3_Cross(u: *const Vector3, v: *const Vector3) -> 
 #[no_mangle]
 pub unsafe extern "C" fn srtVec3_Reflect(v: *const Vector3, n: *const Vector3) -> Vector3 {
     // SAFETY: forwarded.
-    unsafe { vec2(v, n, vector::reflect) }
+    unsafe { both(v, n, vector::reflect) }
 }
 
 /// `srtVec3_Mult`: v × s (a float scalar).
@@ -205,10 +201,7 @@ pub unsafe extern "C" fn srtVec3_Mult(v: *const Vector3, s: f32) -> Vector3 {
 #[no_mangle]
 pub unsafe extern "C" fn srtVec3_Dot(u: *const Vector3, v: *const Vector3) -> f32 {
     // SAFETY: forwarded.
-    match unsafe { (read(u), read(v)) } {
-        (Some(u), Some(v)) => vector::dot(&u, &v),
-        _ => 0.0,
-    }
+    unsafe { both(u, v, vector::dot) }
 }
 
 /// `srtVec3_Equals`: 1 if all three components are exactly equal.
@@ -218,10 +211,7 @@ pub unsafe extern "C" fn srtVec3_Dot(u: *const Vector3, v: *const Vector3) -> f3
 #[no_mangle]
 pub unsafe extern "C" fn srtVec3_Equals(u: *const Vector3, v: *const Vector3) -> c_int {
     // SAFETY: forwarded.
-    match unsafe { (read(u), read(v)) } {
-        (Some(u), Some(v)) => vector::equals(&u, &v) as c_int,
-        _ => 0,
-    }
+    unsafe { both(u, v, |u, v| vector::equals(u, v) as c_int) }
 }
 
 /// `srtVec3_Normalize`: in place; a squared length ≤ `SRT_REAL_EPSILON` is left as it is.
@@ -261,10 +251,7 @@ pub unsafe extern "C" fn srtVec3_Print(v: *const Vector3) {
 #[no_mangle]
 pub unsafe extern "C" fn srtColor_Mult(a: *const Color, b: *const Color) -> Color {
     // SAFETY: forwarded.
-    match unsafe { (read(a), read(b)) } {
-        (Some(a), Some(b)) => color::mult(&a, &b),
-        _ => Color::default(),
-    }
+    unsafe { both(a, b, color::mult) }
 }
 
 /// `srtColor_Add`: all four summed.
@@ -274,10 +261,7 @@ pub unsafe extern "C" fn srtColor_Mult(a: *const Color, b: *const Color) -> Colo
 #[no_mangle]
 pub unsafe extern "C" fn srtColor_Add(a: *const Color, b: *const Color) -> Color {
     // SAFETY: forwarded.
-    match unsafe { (read(a), read(b)) } {
-        (Some(a), Some(b)) => color::add(&a, &b),
-        _ => Color::default(),
-    }
+    unsafe { both(a, b, color::add) }
 }
 
 /// `srtColor_Mult_Scalar`: all four × s.
@@ -311,10 +295,7 @@ pub unsafe extern "C" fn srtColor_Saturate(c: *mut Color) {
 #[no_mangle]
 pub unsafe extern "C" fn srtColor_Equals(a: *const Color, b: *const Color) -> c_int {
     // SAFETY: forwarded.
-    match unsafe { (read(a), read(b)) } {
-        (Some(a), Some(b)) => color::equals(&a, &b) as c_int,
-        _ => 0,
-    }
+    unsafe { both(a, b, |a, b| color::equals(a, b) as c_int) }
 }
 
 /// `srtColor_Print`: `{ a, r, g, b }` with `%f`, no newline.

@@ -439,3 +439,110 @@ fn every_symbol_of_the_compat_module_is_declared_by_a_compat_header() {
         "not in any compat header: {undeclared:?}"
     );
 }
+
+fn on_path(program: &str) -> bool {
+    std::env::var_os("PATH")
+        .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(program).is_file()))
+}
+
+/// Kills the child when dropped, so that a failing test leaves no process behind.
+struct Killed(std::process::Child);
+
+impl Drop for Killed {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+#[test]
+fn with_a_window_the_sdl_loop_runs_until_esc_is_pressed() {
+    for tool in ["Xvfb", "xdotool"] {
+        if !on_path(tool) {
+            eprintln!("skipping the compat window test: {tool} is not installed (apt-get install xvfb xdotool)");
+            return;
+        }
+    }
+    let exe = out_dir().join("original_demo_window");
+    compile(
+        &[fixture("original_demo.c")],
+        &[compat_include()],
+        "c99",
+        &exe,
+    );
+    let display = format!(":{}", 250 + std::process::id() % 200);
+    let xvfb = Command::new("Xvfb")
+        .args([
+            display.as_str(),
+            "-screen",
+            "0",
+            "1024x768x24",
+            "-nolisten",
+            "tcp",
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let _xvfb = Killed(xvfb);
+    let socket = PathBuf::from(format!("/tmp/.X11-unix/X{}", &display[1..]));
+    let start = Instant::now();
+    while !socket.exists() {
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "Xvfb did not start"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    let demo = Command::new(&exe)
+        .env("DISPLAY", &display)
+        .env_remove("SRT_HEADLESS")
+        .env_remove("SRT_SAVE_ON_QUIT")
+        .env("LD_LIBRARY_PATH", lib_dir())
+        .stdout(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut demo = Killed(demo);
+    let xdotool = |args: &[&str]| {
+        Command::new("xdotool")
+            .args(args)
+            .env("DISPLAY", &display)
+            .output()
+            .unwrap()
+    };
+    let start = Instant::now();
+    while !xdotool(&["search", "--name", "SRT: SDL Ray Tracer"])
+        .status
+        .success()
+    {
+        assert!(
+            start.elapsed() < Duration::from_secs(30),
+            "no SRT window appeared"
+        );
+        std::thread::sleep(Duration::from_millis(100));
+    }
+    // Time to render; then the SDL loop must keep polling while the window is open.
+    std::thread::sleep(Duration::from_secs(4));
+    assert!(
+        demo.0.try_wait().unwrap().is_none(),
+        "the program ended with its window open"
+    );
+    xdotool(&["keydown", "Escape"]);
+    std::thread::sleep(Duration::from_millis(300));
+    xdotool(&["keyup", "Escape"]);
+    let start = Instant::now();
+    let status = loop {
+        if let Some(s) = demo.0.try_wait().unwrap() {
+            break s;
+        }
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "Esc did not end the SDL loop"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    };
+    assert!(status.success(), "{status}");
+    let mut out = String::new();
+    std::io::Read::read_to_string(&mut demo.0.stdout.take().unwrap(), &mut out).unwrap();
+    assert!(out.starts_with("box at "), "{out}");
+}

@@ -2,7 +2,8 @@
 //! compile cleanly as C89, C99, C11, C++98 and C++11, each on its own; a program in the shape
 //! of the original demo builds without warnings, runs headless through its SDL 1.2 loop and
 //! renders the demo; the helpers print the values worked out by hand from ORIGINAL_API.md;
-//! every one of the original's 135 user-facing names is declared and used by a compiled file.
+//! every one of the original's 135 user-facing names is declared and used by a compiled file;
+//! under Xvfb (with xdotool) the program keeps its window up until Esc ends its SDL loop.
 
 mod common;
 

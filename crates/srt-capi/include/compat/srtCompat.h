@@ -28,7 +28,7 @@
 #ifndef SRT_COMPAT_H
 #define SRT_COMPAT_H
 
-#if defined(SRT_H) && !defined(SRT_COMPAT_VECTOR3)
+#ifdef SRT_H
 #error "srt.h was included before the SRT compatibility headers: a file that uses the original's headers must not include srt.h first"
 #endif
 
@@ -36,7 +36,6 @@
 #include "../srt.h"
 #undef srtVector3
 
-#define SRT_COMPAT_VECTOR3 1
 /* The original's vector: three floats (see the decision above). */
 typedef struct {
   float x, y, z;

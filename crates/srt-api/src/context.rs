@@ -796,10 +796,7 @@ impl Context {
                 return Err(ApiError::InvalidOperation);
             }
             let scene = self.scene.clone().ok_or(ApiError::InvalidOperation)?;
-            render::render_with(&scene, &self.render_settings(), on_tile).map_err(|e| match e {
-                render::RenderError::Threads(_) => ApiError::OutOfMemory,
-                _ => ApiError::InvalidValue,
-            })
+            render::render_with(&scene, &self.render_settings(), on_tile).map_err(ApiError::from)
         })();
         self.check(r)
     }

@@ -49,3 +49,15 @@ impl From<srt_core::shape::InvalidShape> for ApiError {
         ApiError::InvalidValue
     }
 }
+
+impl From<srt_core::render::RenderError> for ApiError {
+    /// Memory or threads that could not be had are `OutOfMemory`; a size or camera the
+    /// renderer refuses is `InvalidValue`.
+    fn from(e: srt_core::render::RenderError) -> Self {
+        use srt_core::render::RenderError;
+        match e {
+            RenderError::Threads(_) | RenderError::OutOfMemory(_) => ApiError::OutOfMemory,
+            RenderError::BadSize(..) | RenderError::SingularCamera => ApiError::InvalidValue,
+        }
+    }
+}

@@ -1,6 +1,7 @@
 //! The framebuffer and its files: PNG (8-bit RGB or RGBA, linear or sRGB), PFM and PPM.
-//! Every file is written to a temporary name beside the target and renamed into place, so a
-//! failed write never leaves a half-written image under the real name.
+//! Every file is written to a temporary file beside the target and renamed into place, so a
+//! failed write never leaves a half-written image under the real name (see
+//! [`write_atomically`] for the rules that make this safe in a directory others can write).
 //!
 //! ```no_run
 //! use srt_core::image::{Image, PngOptions};
@@ -8,9 +9,11 @@
 //! img.write_png("red.png".as_ref(), PngOptions::default()).unwrap();
 //! ```
 
+use std::collections::HashSet;
 use std::fs;
 use std::io::{self, BufWriter, Write};
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 /// Linear RGBA floats, row 0 at the top.
 #[derive(Clone, Debug, PartialEq)]
@@ -37,6 +40,25 @@ impl Image {
             height,
             pixels: vec![fill; width as usize * height as usize],
         }
+    }
+
+    /// An image filled with one colour, or `None` when its `width × height × 16` bytes cannot
+    /// be had (a size from user input must not abort the process).
+    pub fn try_new(width: u32, height: u32, fill: [f32; 4]) -> Option<Self> {
+        let n = (width as usize).checked_mul(height as usize)?;
+        let mut pixels = Vec::new();
+        pixels.try_reserve_exact(n).ok()?;
+        pixels.resize(n, fill);
+        Some(Self {
+            width,
+            height,
+            pixels,
+        })
+    }
+
+    /// The bytes an image of this size holds (16 a pixel), for messages and budgets.
+    pub fn bytes_for(width: u32, height: u32) -> u64 {
+        width as u64 * height as u64 * std::mem::size_of::<[f32; 4]>() as u64
     }
 
     /// Width in pixels.
@@ -98,15 +120,25 @@ impl Image {
             enc.set_source_srgb(png::SrgbRenderingIntent::Perceptual);
         }
         let mut writer = enc.write_header().map_err(io::Error::other)?;
-        let rgba = self.to_rgba8(options.srgb);
-        let data: Vec<u8> = if options.alpha {
-            rgba
-        } else {
-            rgba.chunks_exact(4)
-                .flat_map(|p| [p[0], p[1], p[2]])
-                .collect()
-        };
-        writer.write_image_data(&data).map_err(io::Error::other)?;
+        // Row by row: the memory used is a row's, not a second copy of the image.
+        let channels = if options.alpha { 4 } else { 3 };
+        let mut stream = writer.stream_writer().map_err(io::Error::other)?;
+        let mut row = Vec::with_capacity(self.width as usize * channels);
+        for pixels in self.pixels.chunks_exact(self.width.max(1) as usize) {
+            row.clear();
+            for p in pixels {
+                for (c, &v) in p[..channels].iter().enumerate() {
+                    let v = if options.srgb && c < 3 {
+                        srgb_encode(v)
+                    } else {
+                        v
+                    };
+                    row.push(quantize(v));
+                }
+            }
+            stream.write_all(&row)?;
+        }
+        stream.finish().map_err(io::Error::other)?;
         writer.finish().map_err(io::Error::other)
     }
 
@@ -119,12 +151,10 @@ impl Image {
     pub fn write_ppm(&self, path: &Path) -> io::Result<()> {
         write_atomically(path, |w| {
             write!(w, "P6\n{} {}\n255\n", self.width, self.height)?;
-            let rgba = self.to_rgba8(false);
-            let rgb: Vec<u8> = rgba
-                .chunks_exact(4)
-                .flat_map(|p| [p[0], p[1], p[2]])
-                .collect();
-            w.write_all(&rgb)
+            for p in &self.pixels {
+                w.write_all(&[quantize(p[0]), quantize(p[1]), quantize(p[2])])?;
+            }
+            Ok(())
         })
     }
 
@@ -181,33 +211,97 @@ pub fn srgb_encode(v: f32) -> f32 {
     }
 }
 
+/// The temporary files of writes in progress, so that a signal handler can remove them.
+static UNFINISHED: Mutex<Option<HashSet<PathBuf>>> = Mutex::new(None);
+
+fn unfinished() -> std::sync::MutexGuard<'static, Option<HashSet<PathBuf>>> {
+    UNFINISHED.lock().unwrap_or_else(|e| e.into_inner())
+}
+
+/// Removes the temporary files of the writes in progress and keeps any other write from
+/// finishing; returns how many were removed. For a program's SIGINT/SIGTERM handler thread,
+/// which then exits: a stopped render leaves neither a hidden temporary file nor a
+/// half-written image. Writes that finish after this call fail.
+pub fn remove_unfinished_files() -> usize {
+    let mut guard = unfinished();
+    let files = guard.get_or_insert_with(HashSet::new);
+    let removed = files.drain().filter(|p| fs::remove_file(p).is_ok()).count();
+    // Poison the set: a write that is still going finds its name gone and fails.
+    *guard = Some(HashSet::from([PathBuf::new()]));
+    removed
+}
+
 /// Writes through `write` into a temporary file beside `path`, then renames it onto `path`.
 /// On any error the temporary file is removed and `path` is untouched.
+///
+/// The rules, for a target directory that others may write to:
+/// - the temporary file is created exclusively (`O_EXCL`, so never through a planted symlink or
+///   FIFO) with an unpredictable name (`tempfile`'s `NamedTempFile::new_in`), short whatever
+///   the target's name is, so a 250-character name works;
+/// - an existing target's permissions are kept (a 0600 image stays 0600); a new file gets
+///   0666 less the umask, as any other file the user creates;
+/// - the rename replaces a symlink at `path` itself and never writes to its target;
+/// - while the write is going its temporary name is registered, so that
+///   [`remove_unfinished_files`] (called on SIGINT/SIGTERM) can remove it.
 pub fn write_atomically(
     path: &Path,
     write: impl FnOnce(&mut BufWriter<fs::File>) -> io::Result<()>,
 ) -> io::Result<()> {
-    let tmp = temporary_name(path);
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let mut builder = tempfile::Builder::new();
+    builder.prefix(".srt-").suffix(".tmp");
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        builder.permissions(fs::Permissions::from_mode(0o666));
+    }
+    let tmp = builder.tempfile_in(dir)?;
+    let tmp_path = tmp.path().to_path_buf();
+    {
+        let mut guard = unfinished();
+        let files = guard.get_or_insert_with(HashSet::new);
+        if files.contains(Path::new("")) {
+            return Err(io::Error::new(
+                io::ErrorKind::Interrupted,
+                "the program is stopping",
+            ));
+        }
+        files.insert(tmp_path.clone());
+    }
     let result = (|| {
-        let mut w = BufWriter::new(fs::File::create(&tmp)?);
+        // Keep the permissions of the file being replaced (not following a symlink there).
+        if let Ok(meta) = fs::symlink_metadata(path) {
+            if meta.is_file() {
+                tmp.as_file().set_permissions(meta.permissions())?;
+            }
+        }
+        let mut w = BufWriter::new(tmp.as_file().try_clone()?);
         write(&mut w)?;
         w.flush()?;
         w.get_ref().sync_all()?;
         drop(w);
-        fs::rename(&tmp, path)
+        // Renamed under the lock, so a signal handler sees either the temporary file or none.
+        let mut guard = unfinished();
+        let files = guard.get_or_insert_with(HashSet::new);
+        if !files.remove(&tmp_path) {
+            return Err(io::Error::new(
+                io::ErrorKind::Interrupted,
+                "the program is stopping",
+            ));
+        }
+        tmp.persist(path).map(|_| ()).map_err(|e| e.error)
+        // On an error the NamedTempFile (returned in `e.file`) is dropped: the file is removed.
     })();
     if result.is_err() {
-        let _ = fs::remove_file(&tmp);
+        let mut guard = unfinished();
+        if let Some(files) = guard.as_mut() {
+            files.remove(&tmp_path);
+        }
     }
     result
-}
-
-fn temporary_name(path: &Path) -> PathBuf {
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
-    path.with_file_name(format!(".{name}.{}.tmp", std::process::id()))
 }
 
 #[cfg(test)]

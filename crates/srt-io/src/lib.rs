@@ -20,12 +20,14 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 mod error;
+mod files;
 mod nff;
 mod obj;
 mod tokens;
 mod triangulate;
 
 pub use error::{FileLoc, LoadError, Warning};
+pub use files::{check_sandbox, decode_text, open_regular, read_file, FileError, FilePolicy};
 pub use nff::{load_nff, LoadReport, NffOptions};
 pub use obj::{load_obj, ObjOptions};
 pub use triangulate::ear_clip;

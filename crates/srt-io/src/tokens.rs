@@ -1,6 +1,10 @@
 //! Whitespace-separated tokens with their line and column, `#` comments skipped.
+//!
+//! The cursor walks the text once and keeps no table of lines: its memory does not grow with
+//! the file (100 MB of blank lines cost nothing), and an error finds its line from the
+//! token's recorded line start.
 
-use crate::error::{FileLoc, LoadError};
+use crate::error::{excerpt, FileLoc, LoadError};
 
 /// One token.
 #[derive(Clone, Copy, Debug)]
@@ -8,63 +12,66 @@ pub(crate) struct Token<'a> {
     pub text: &'a str,
     pub line: usize,
     pub column: usize,
+    /// Byte offset of the start of the token's line.
+    line_start: usize,
 }
 
 /// A cursor over the tokens of one file.
 pub(crate) struct Tokens<'a> {
     file: &'a str,
-    lines: Vec<&'a str>,
+    text: &'a str,
+    /// Byte offset of the next character to read.
+    pos: usize,
+    /// Line of `pos`, from 1.
     line: usize,
-    rest: &'a str,
-    rest_col: usize,
+    /// Byte offset where that line starts.
+    line_start: usize,
+    /// Characters between `line_start` and `pos`.
+    col: usize,
     peeked: Option<Option<Token<'a>>>,
 }
 
 impl<'a> Tokens<'a> {
     pub fn new(file: &'a str, text: &'a str) -> Self {
-        let lines: Vec<&str> = text
-            .split('\n')
-            .map(|l| l.strip_suffix('\r').unwrap_or(l))
-            .collect();
-        let first = lines.first().copied().unwrap_or("");
         Self {
             file,
-            lines,
-            line: 0,
-            rest: first,
-            rest_col: 0,
+            text,
+            pos: 0,
+            line: 1,
+            line_start: 0,
+            col: 0,
             peeked: None,
         }
     }
 
     fn scan(&mut self) -> Option<Token<'a>> {
+        let text = self.text;
         loop {
-            let trimmed = self.rest.trim_start();
-            let skipped = self.rest.len() - trimmed.len();
-            self.rest_col += self.rest[..skipped].chars().count();
-            self.rest = trimmed;
-            if self.rest.is_empty() || self.rest.starts_with('#') {
+            let rest = &text[self.pos..];
+            let c = rest.chars().next()?;
+            if c == '\n' {
+                self.pos += 1;
                 self.line += 1;
-                if self.line >= self.lines.len() {
-                    self.rest = "";
-                    return None;
-                }
-                self.rest = self.lines[self.line];
-                self.rest_col = 0;
-                continue;
+                self.line_start = self.pos;
+                self.col = 0;
+            } else if c.is_whitespace() {
+                self.pos += c.len_utf8();
+                self.col += 1;
+            } else if c == '#' {
+                // A comment runs to the end of the line; its characters are not counted.
+                self.pos += rest.find('\n').unwrap_or(rest.len());
+            } else {
+                let end = rest.find(char::is_whitespace).unwrap_or(rest.len());
+                let token = Token {
+                    text: &rest[..end],
+                    line: self.line,
+                    column: self.col + 1,
+                    line_start: self.line_start,
+                };
+                self.col += rest[..end].chars().count();
+                self.pos += end;
+                return Some(token);
             }
-            let end = self
-                .rest
-                .find(char::is_whitespace)
-                .unwrap_or(self.rest.len());
-            let token = Token {
-                text: &self.rest[..end],
-                line: self.line + 1,
-                column: self.rest_col + 1,
-            };
-            self.rest_col += self.rest[..end].chars().count();
-            self.rest = &self.rest[end..];
-            return Some(token);
         }
     }
 
@@ -100,29 +107,32 @@ impl<'a> Tokens<'a> {
         }
     }
 
+    /// The line that starts at byte `start`, without its line break.
+    fn line_at(&self, start: usize) -> &'a str {
+        let rest = &self.text[start.min(self.text.len())..];
+        let line = &rest[..rest.find('\n').unwrap_or(rest.len())];
+        line.strip_suffix('\r').unwrap_or(line)
+    }
+
     /// An error at a token.
     pub fn error_at(&self, t: &Token, message: String) -> LoadError {
         LoadError {
             loc: self.loc(t),
             message,
-            line_text: self.lines.get(t.line - 1).unwrap_or(&"").to_string(),
+            line_text: self.line_at(t.line_start).to_owned(),
         }
     }
 
     /// An error at the end of the file: just after its last non-blank line.
     pub fn error_at_end(&self, message: String) -> LoadError {
-        let index = self
-            .lines
-            .iter()
-            .rposition(|l| !l.trim().is_empty())
-            .unwrap_or(0);
-        let line = index + 1;
-        let last = self.lines.get(index).copied().unwrap_or("");
+        let body = self.text.trim_end();
+        let start = body.rfind('\n').map_or(0, |i| i + 1);
+        let line = body.bytes().filter(|&b| b == b'\n').count() + 1;
         LoadError {
             loc: FileLoc {
                 file: self.file.to_owned(),
                 line,
-                column: last.chars().count() + 1,
+                column: self.line_at(start).chars().count() + 1,
             },
             message,
             line_text: String::new(),
@@ -137,7 +147,7 @@ impl<'a> Tokens<'a> {
                 Ok(v) if v.is_finite() => Ok(v),
                 _ => Err(self.error_at(
                     &t,
-                    format!("expected {what} (a number), found '{}'", t.text),
+                    format!("expected {what} (a number), found '{}'", excerpt(t.text)),
                 )),
             },
         }
@@ -152,7 +162,10 @@ impl<'a> Tokens<'a> {
                 Ok(v) => Err(self.error_at(&t, format!("{what} {v} is more than {max}"))),
                 Err(_) => Err(self.error_at(
                     &t,
-                    format!("expected {what} (a whole number), found '{}'", t.text),
+                    format!(
+                        "expected {what} (a whole number), found '{}'",
+                        excerpt(t.text)
+                    ),
                 )),
             },
         }
@@ -167,8 +180,37 @@ impl<'a> Tokens<'a> {
             Some(t) if t.text == word => Ok(t),
             Some(t) => Err(self.error_at(
                 &t,
-                format!("expected '{word}' {context}, found '{}'", t.text),
+                format!("expected '{word}' {context}, found '{}'", excerpt(t.text)),
             )),
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tokens_know_their_line_and_column_across_comments_and_crlf() {
+        let mut t = Tokens::new("f", "a  bé\r\n# c d\n\n  e#x # tail\n\u{a0}g");
+        let got: Vec<(String, usize, usize)> = std::iter::from_fn(|| t.next())
+            .map(|k| (k.text.to_owned(), k.line, k.column))
+            .collect();
+        let want = [("a", 1, 1), ("bé", 1, 4), ("e#x", 4, 3), ("g", 5, 2)];
+        let want: Vec<(String, usize, usize)> =
+            want.iter().map(|&(s, l, c)| (s.to_owned(), l, c)).collect();
+        assert_eq!(got, want);
+    }
+
+    #[test]
+    fn errors_quote_the_line_and_the_end_is_after_the_last_text() {
+        let mut t = Tokens::new("f", "x 1\r\ny z\n\n  \n");
+        t.next();
+        t.next();
+        let e = t.number("a value").unwrap_err();
+        assert_eq!((e.loc.line, e.loc.column), (2, 1));
+        assert_eq!(e.line_text, "y z");
+        let end = t.error_at_end("end".into());
+        assert_eq!((end.loc.line, end.loc.column), (2, 4));
     }
 }

@@ -1,14 +1,46 @@
 //! Ear clipping of a polygon that may be concave and a little non-planar (never a fan: a fan
 //! is wrong for concave faces).
+//!
+//! Plain ear clipping is quadratic, so a polygon of more than [`SMALL_POLYGON`] vertices is
+//! triangulated by the `earcut` crate (georust's port of Mapbox's earcut: ear clipping over a
+//! z-order curve hash, about O(n log n) on real outlines; a million vertices take well under a
+//! second) in the same plane, and its triangles are turned to the polygon's winding.
 
 use srt_core::math::{Real, Vec2, Vec3};
+
+/// Polygons up to this many vertices are ear clipped here; larger ones by `earcut`.
+pub const SMALL_POLYGON: usize = 64;
+
+/// The most vertices triangulated (earcut's node storage has 32-bit offsets); a larger
+/// polygon gives no triangles, so it is reported as degenerate.
+const MAX_VERTICES: usize = 1 << 24;
+
+/// Triangles of a large polygon from `earcut`, counter-clockwise in the plane like `p`.
+fn earcut_large(p: &[Vec2]) -> Vec<[usize; 3]> {
+    let mut flat: Vec<usize> = Vec::new();
+    earcut::Earcut::new().earcut(
+        p.iter().map(|q| [q.x as f64, q.y as f64]),
+        &[] as &[usize],
+        &mut flat,
+    );
+    flat.chunks_exact(3)
+        .map(|t| {
+            let (a, b, c) = (p[t[0]], p[t[1]], p[t[2]]);
+            if (b - a).perp_dot(c - a) < 0.0 {
+                [t[0], t[2], t[1]]
+            } else {
+                [t[0], t[1], t[2]]
+            }
+        })
+        .collect()
+}
 
 /// Triangles (as vertex indices, in the polygon's winding) covering the polygon, found by
 /// ear clipping in the plane of its Newell normal. Returns fewer triangles (possibly none)
 /// for a degenerate or self-intersecting outline.
 pub fn ear_clip(vertices: &[Vec3]) -> Vec<[usize; 3]> {
     let n = vertices.len();
-    if n < 3 {
+    if !(3..=MAX_VERTICES).contains(&n) {
         return Vec::new();
     }
     let mut normal = Vec3::ZERO;
@@ -30,6 +62,9 @@ pub fn ear_clip(vertices: &[Vec3]) -> Vec<[usize; 3]> {
         .iter()
         .map(|v| Vec2::new(v.dot(u), v.dot(w)))
         .collect();
+    if n > SMALL_POLYGON {
+        return earcut_large(&p);
+    }
     let cross = |a: Vec2, b: Vec2, c: Vec2| (b - a).perp_dot(c - a);
     let mut idx: Vec<usize> = (0..n).collect();
     let mut out = Vec::with_capacity(n - 2);
@@ -107,6 +142,37 @@ mod tests {
             "{}",
             area(&l, &tris)
         );
+    }
+
+    /// A star of `n` points (concave), in the plane z = 0.2 y.
+    fn star(n: usize) -> Vec<Vec3> {
+        (0..n)
+            .map(|i| {
+                let a = i as Real / n as Real * std::f64::consts::TAU as Real;
+                let r = if i % 2 == 0 { 1.0 } else { 0.6 };
+                Vec3::new(r * a.cos(), r * a.sin(), 0.2 * r * a.sin())
+            })
+            .collect()
+    }
+
+    #[test]
+    fn large_polygons_are_covered_exactly_in_their_winding() {
+        for n in [SMALL_POLYGON + 2, 1000, 20_000] {
+            let vs = star(n);
+            let tris = ear_clip(&vs);
+            assert_eq!(tris.len(), n - 2, "n = {n}");
+            // The area of the star equals the sum of its fan triangles (it is star-shaped
+            // about the origin), and every triangle faces the same way as the outline.
+            let o = Vec3::ZERO;
+            let fan: Real = (0..n)
+                .map(|i| 0.5 * (vs[i] - o).cross(vs[(i + 1) % n] - o).length())
+                .sum();
+            assert!((area(&vs, &tris) - fan).abs() < 1e-6 * fan, "n = {n}");
+            let normal = (vs[0] - o).cross(vs[1] - o);
+            assert!(tris
+                .iter()
+                .all(|t| { (vs[t[1]] - vs[t[0]]).cross(vs[t[2]] - vs[t[0]]).dot(normal) > 0.0 }));
+        }
     }
 
     #[test]

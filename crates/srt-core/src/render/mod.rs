@@ -114,6 +114,8 @@ pub enum RenderError {
     SingularCamera,
     /// The thread pool could not be made.
     Threads(String),
+    /// The frame buffer (this many bytes) or a tile's buffer could not be had.
+    OutOfMemory(u64),
 }
 
 impl std::fmt::Display for RenderError {
@@ -122,6 +124,11 @@ impl std::fmt::Display for RenderError {
             RenderError::BadSize(w, h) => write!(f, "image size {w}x{h} is not renderable"),
             RenderError::SingularCamera => f.write_str("the camera's pose or lens is singular"),
             RenderError::Threads(e) => write!(f, "cannot start worker threads: {e}"),
+            RenderError::OutOfMemory(bytes) => write!(
+                f,
+                "out of memory: the frame buffer needs {bytes} bytes ({:.1} GiB)",
+                *bytes as f64 / (1u64 << 30) as f64
+            ),
         }
     }
 }
@@ -177,24 +184,43 @@ pub fn render_with(
         .camera()
         .ray_generator(w, h)
         .ok_or(RenderError::SingularCamera)?;
+    // The frame buffer is had (or refused) before any work, and tiles are copied into it as
+    // they finish, so the image is held once.
+    let frame =
+        Image::try_new(w, h, [0.0; 4]).ok_or(RenderError::OutOfMemory(Image::bytes_for(w, h)))?;
     let ts = settings.tile_size.max(1);
-    let tiles: Vec<(u32, u32)> = (0..h.div_ceil(ts))
-        .flat_map(|ty| (0..w.div_ceil(ts)).map(move |tx| (tx * ts, ty * ts)))
-        .collect();
+    let mut tiles: Vec<(u32, u32)> = Vec::new();
+    let count = h.div_ceil(ts) as usize * w.div_ceil(ts) as usize;
+    tiles
+        .try_reserve_exact(count)
+        .map_err(|_| RenderError::OutOfMemory(Image::bytes_for(w, h)))?;
+    tiles.extend(
+        (0..h.div_ceil(ts)).flat_map(|ty| (0..w.div_ceil(ts)).map(move |tx| (tx * ts, ty * ts))),
+    );
     let total = tiles.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
+    let image = std::sync::Mutex::new((frame, RayCounts::default()));
     let work = || {
-        tiles
-            .par_iter()
-            .map(|&(x, y)| {
-                let tile = render_tile(scene, settings, &rays, x, y, ts.min(w - x), ts.min(h - y));
-                let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
-                on_tile(&tile, n, total);
-                tile
-            })
-            .collect::<Vec<Tile>>()
+        tiles.par_iter().try_for_each(|&(x, y)| {
+            let tile = render_tile(scene, settings, &rays, x, y, ts.min(w - x), ts.min(h - y))?;
+            let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
+            on_tile(&tile, n, total);
+            let mut guard = image.lock().unwrap_or_else(|e| e.into_inner());
+            let (frame, counts) = &mut *guard;
+            counts.add(&tile.rays);
+            for row in 0..tile.height {
+                for col in 0..tile.width {
+                    frame.set_pixel(
+                        tile.x + col,
+                        tile.y + row,
+                        tile.pixels[(row * tile.width + col) as usize],
+                    );
+                }
+            }
+            Ok(())
+        })
     };
-    let finished = if settings.threads == 0 {
+    if settings.threads == 0 {
         work()
     } else {
         rayon::ThreadPoolBuilder::new()
@@ -202,21 +228,8 @@ pub fn render_with(
             .build()
             .map_err(|e| RenderError::Threads(e.to_string()))?
             .install(work)
-    };
-    let mut image = Image::new(w, h, [0.0; 4]);
-    let mut counts = RayCounts::default();
-    for tile in &finished {
-        counts.add(&tile.rays);
-        for row in 0..tile.height {
-            for col in 0..tile.width {
-                image.set_pixel(
-                    tile.x + col,
-                    tile.y + row,
-                    tile.pixels[(row * tile.width + col) as usize],
-                );
-            }
-        }
-    }
+    }?;
+    let (image, counts) = image.into_inner().unwrap_or_else(|e| e.into_inner());
     Ok(RenderOutput {
         image,
         rays: counts,
@@ -278,7 +291,7 @@ fn render_tile(
     y0: u32,
     tw: u32,
     th: u32,
-) -> Tile {
+) -> Result<Tile, RenderError> {
     let mut tracer = Tracer::new(scene, s.max_depth, s.cutoff);
     let mut offsets = Vec::new();
     let mut sample_pixel = |tracer: &mut Tracer, px: u32, py: u32, sampling: &Sampling| -> Rgba {
@@ -291,7 +304,11 @@ fn render_tile(
         }
         sum / offsets.len() as Real
     };
-    let mut pixels = Vec::with_capacity((tw * th) as usize);
+    let oom = || RenderError::OutOfMemory(crate::image::Image::bytes_for(s.width, s.height));
+    let mut pixels = Vec::new();
+    pixels
+        .try_reserve_exact((tw * th) as usize)
+        .map_err(|_| oom())?;
     match (s.aov, s.sampling) {
         (Some(aov), _) => {
             let view = scene.camera().pose.inverse();
@@ -309,7 +326,10 @@ fn render_tile(
             let (bx0, by0) = (x0.saturating_sub(1), y0.saturating_sub(1));
             let (bx1, by1) = ((x0 + tw + 1).min(s.width), (y0 + th + 1).min(s.height));
             let bw = bx1 - bx0;
-            let mut centre = Vec::with_capacity((bw * (by1 - by0)) as usize);
+            let mut centre = Vec::new();
+            centre
+                .try_reserve_exact((bw * (by1 - by0)) as usize)
+                .map_err(|_| oom())?;
             for py in by0..by1 {
                 for px in bx0..bx1 {
                     centre.push(sample_pixel(&mut tracer, px, py, &Sampling::Single));
@@ -342,12 +362,12 @@ fn render_tile(
             }
         }
     }
-    Tile {
+    Ok(Tile {
         x: x0,
         y: y0,
         width: tw,
         height: th,
         pixels,
         rays: tracer.counts,
-    }
+    })
 }

@@ -14,12 +14,23 @@
 //!   `t (1 - F)` transmitted.
 //! - Primary rays have depth 1; a hit spawns children only while `depth < max_depth`, and not
 //!   a child whose weight along the path falls below the cutoff (POV-Ray's `adc_bailout`).
+//! - **The work of one camera ray is bounded.** For the cutoff, the weights of a hit's two
+//!   children are `weight · r / s` and `weight · t / s` with `s = max(1, r + t)`: reflection and
+//!   transmission together never weigh more than their parent (the colour still adds `r` and
+//!   `t` in full). So at each depth the traced rays weigh at most 1 in all, and at most
+//!   `1 / cutoff` (255) of them are traced per depth; a material with `r = t = 1` halves the
+//!   weight at each hit and stops after 8 levels whatever the depth limit. On top of that, one
+//!   camera ray traces at most [`MAX_SECONDARY_RAYS`] reflected and refracted rays (depth
+//!   first); the rest are not traced.
 //! - Secondary rays start off the surface by [`OFFSET_RELATIVE`] times the hit's magnitude, so
 //!   there is no acne at any scale.
 
 use crate::material::Material;
 use crate::math::{Ray, Real, Rgba, Vec3, OFFSET_RELATIVE};
 use crate::scene::Scene;
+
+/// The most reflected and refracted rays that one camera ray may spawn (its ray tree's budget).
+pub const MAX_SECONDARY_RAYS: u32 = 1024;
 
 /// Counts of rays traced, by kind.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -51,6 +62,8 @@ pub struct Tracer<'a> {
     scene: &'a Scene,
     max_depth: u32,
     cutoff: Real,
+    /// Secondary rays the current camera ray may still spawn.
+    budget: u32,
     /// The rays traced so far.
     pub counts: RayCounts,
 }
@@ -62,6 +75,7 @@ impl<'a> Tracer<'a> {
             scene,
             max_depth,
             cutoff,
+            budget: MAX_SECONDARY_RAYS,
             counts: RayCounts::default(),
         }
     }
@@ -69,6 +83,7 @@ impl<'a> Tracer<'a> {
     /// The colour seen along a camera ray (not clamped).
     pub fn trace_primary(&mut self, ray: &Ray) -> Rgba {
         self.counts.primary += 1;
+        self.budget = MAX_SECONDARY_RAYS;
         self.trace(ray, 1, 1.0)
     }
 
@@ -130,24 +145,33 @@ impl<'a> Tracer<'a> {
                     }
                 }
             }
-            if r > 0.0 && weight * r >= self.cutoff {
+            // Reflection and transmission together weigh at most their parent (module docs).
+            let share = weight / (r + tr).max(1.0);
+            if r > 0.0 && share * r >= self.cutoff && self.take_budget() {
                 let mut dir = reflect(d, ns);
                 if dir.dot(n) <= 0.0 {
                     dir = reflect(d, n);
                 }
                 self.counts.secondary += 1;
-                let c = self.trace(&Ray::new(p + n * eps, dir), depth + 1, weight * r);
+                let c = self.trace(&Ray::new(p + n * eps, dir), depth + 1, share * r);
                 color += c.truncate() * r;
             }
             if let Some(dir) = refracted {
-                if tr > 0.0 && weight * tr >= self.cutoff {
+                if tr > 0.0 && share * tr >= self.cutoff && self.take_budget() {
                     self.counts.secondary += 1;
-                    let c = self.trace(&Ray::new(p - n * eps, dir), depth + 1, weight * tr);
+                    let c = self.trace(&Ray::new(p - n * eps, dir), depth + 1, share * tr);
                     color += c.truncate() * tr;
                 }
             }
         }
         color.extend(alpha)
+    }
+
+    /// Takes one secondary ray from the camera ray's budget; false when it is spent.
+    fn take_budget(&mut self) -> bool {
+        let left = self.budget > 0;
+        self.budget = self.budget.saturating_sub(1);
+        left
     }
 
     /// The local part: emission, ambient, and each light's diffuse and specular with shadows.

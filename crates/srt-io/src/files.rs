@@ -89,34 +89,43 @@ pub enum FileError {
     OutOfMemory(PathBuf, u64),
 }
 
-impl fmt::Display for FileError {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+impl FileError {
+    /// The file concerned.
+    pub fn path(&self) -> &Path {
         match self {
-            FileError::Io(p, e) => write!(f, "cannot read {}: {e}", p.display()),
-            FileError::NotRegular(p, what) => {
-                write!(
-                    f,
-                    "cannot read {}: it is {what}, not a regular file",
-                    p.display()
-                )
+            FileError::Io(p, _)
+            | FileError::NotRegular(p, _)
+            | FileError::TooLarge(p, ..)
+            | FileError::OutsideSandbox(p, _)
+            | FileError::OutOfMemory(p, _) => p,
+        }
+    }
+
+    /// Why, without the file's name.
+    pub fn reason(&self) -> String {
+        match self {
+            FileError::Io(_, e) => e.to_string(),
+            FileError::NotRegular(_, what) => format!("it is {what}, not a regular file"),
+            FileError::TooLarge(_, size, cap) => {
+                format!("it is {size} bytes, more than the limit of {cap}")
             }
-            FileError::TooLarge(p, size, cap) => write!(
-                f,
-                "cannot read {}: it is {size} bytes, more than the limit of {cap}",
-                p.display()
-            ),
-            FileError::OutsideSandbox(p, root) => write!(
-                f,
-                "refused to read {}: it is outside the scene's folder {} (the sandbox)",
-                p.display(),
+            FileError::OutsideSandbox(_, root) => format!(
+                "it is outside the scene's folder {} (the sandbox)",
                 root.display()
             ),
-            FileError::OutOfMemory(p, size) => write!(
-                f,
-                "cannot read {}: out of memory for its {size} bytes",
-                p.display()
-            ),
+            FileError::OutOfMemory(_, size) => format!("out of memory for its {size} bytes"),
         }
+    }
+}
+
+impl fmt::Display for FileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "cannot read {}: {}",
+            self.path().display(),
+            self.reason()
+        )
     }
 }
 

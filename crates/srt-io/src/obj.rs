@@ -19,11 +19,25 @@
 //!   alpha (`Tr = 1 - d`, and `d` wins when both appear); illum 3, 4, 5 reflect with the
 //!   luminance of Ks; 6 and 7 also refract with transmission 1 - luminance(Ks), 7 with Fresnel.
 //!   A missing MTL file, material or texture is a warning and a flat colour.
+//! - Files the OBJ names are read by [`crate::files`]' rules (regular files, a size cap, the
+//!   sandbox). An MTL library is a foreign file: its errors give the place and what was
+//!   expected but quote none of its lines, only words that look like keywords or numbers, and
+//!   a file whose first statement is not `newmtl` is refused as not an MTL library.
+//! - Textures: the header is read first, and a texture of more than
+//!   [`FilePolicy::max_texture_texels`] texels, or past the load's
+//!   [`FilePolicy::texture_budget_texels`] in all, is a warning naming the file and is skipped
+//!   (the flat colour is used), as is one the decoder or the memory refuses (the decoder runs
+//!   under `image`'s `Limits` for the size the header gave). Each texture file is decoded once
+//!   however many materials or libraries name it.
+//! - Parsing is linear: lines are read one at a time (blank lines cost nothing), columns are
+//!   counted as the words go, and faces of more than 16 vertices are triangulated (by
+//!   `earcut` past 64), never kept as one polygon whose every ray would test all its edges.
 //! - OBJ has no camera or lights: the default camera frames the bounding sphere from the front
 //!   and a little above (+z, +y), with a white directional light from the upper left behind
 //!   the camera and a scene ambient of 0.2; `eye`, `target` and `fov` override the camera.
 
-use crate::error::{FileLoc, LoadError, Warning};
+use crate::error::{excerpt, FileLoc, LoadError, Warning};
+use crate::files::{self, FilePolicy};
 use crate::nff::LoadReport;
 use crate::triangulate::ear_clip;
 use srt_api::SceneSink;
@@ -32,7 +46,7 @@ use srt_core::math::{Real, Rgba, Vec2, Vec3, Vec4};
 use srt_core::shape::TriangleAttributes;
 use srt_core::texture::{Texture, Wrap};
 use std::collections::{BTreeSet, HashMap};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Options for OBJ files.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -58,6 +72,9 @@ impl Default for ObjOptions {
     }
 }
 
+/// Faces with more vertices than this are triangulated (as NFF's large polygons are).
+const LARGE_FACE: usize = 16;
+
 #[derive(Clone, Copy, Debug)]
 struct Corner {
     v: usize,
@@ -77,68 +94,73 @@ struct Line<'a> {
     text: std::borrow::Cow<'a, str>,
 }
 
-fn logical_lines(text: &str) -> Vec<Line<'_>> {
-    let mut out = Vec::new();
-    let mut pending: Option<(usize, String)> = None;
-    for (i, raw) in text.split('\n').enumerate() {
-        let raw = raw.strip_suffix('\r').unwrap_or(raw);
-        let (body, continued) = match raw.strip_suffix('\\') {
-            Some(b) => (b, true),
-            None => (raw, false),
-        };
-        match (&mut pending, continued) {
-            (Some((_, acc)), true) => {
-                acc.push(' ');
-                acc.push_str(body);
+/// The logical lines of `text`, one at a time (no table of lines is kept).
+fn logical_lines(text: &str) -> impl Iterator<Item = Line<'_>> {
+    let mut physical = text.split('\n').enumerate();
+    std::iter::from_fn(move || {
+        let mut pending: Option<(usize, String)> = None;
+        for (i, raw) in physical.by_ref() {
+            let raw = raw.strip_suffix('\r').unwrap_or(raw);
+            let (body, continued) = match raw.strip_suffix('\\') {
+                Some(b) => (b, true),
+                None => (raw, false),
+            };
+            match (&mut pending, continued) {
+                (Some((_, acc)), true) => {
+                    acc.push(' ');
+                    acc.push_str(body);
+                }
+                (Some(_), false) => {
+                    let (n, mut acc) = pending.take().expect("some");
+                    acc.push(' ');
+                    acc.push_str(body);
+                    return Some(Line {
+                        number: n,
+                        text: acc.into(),
+                    });
+                }
+                (None, true) => pending = Some((i + 1, body.to_owned())),
+                (None, false) => {
+                    return Some(Line {
+                        number: i + 1,
+                        text: raw.into(),
+                    })
+                }
             }
-            (Some(_), false) => {
-                let (n, mut acc) = pending.take().expect("some");
-                acc.push(' ');
-                acc.push_str(body);
-                out.push(Line {
-                    number: n,
-                    text: acc.into(),
-                });
-            }
-            (None, true) => pending = Some((i + 1, body.to_owned())),
-            (None, false) => out.push(Line {
-                number: i + 1,
-                text: raw.into(),
-            }),
         }
-    }
-    if let Some((n, acc)) = pending {
-        out.push(Line {
+        pending.map(|(n, acc)| Line {
             number: n,
             text: acc.into(),
-        });
-    }
-    out
+        })
+    })
 }
 
-/// Words of a line with their 1-based columns, up to a `#` comment.
+/// Words of a line with their 1-based columns, up to a `#` comment (columns are counted as
+/// the scan goes: linear in the line's length).
 fn words(text: &str) -> Vec<(usize, &str)> {
     let text = text.split('#').next().unwrap_or("");
     let mut out = Vec::new();
     let mut start = None;
-    for (i, ch) in text.char_indices() {
+    for (column, (i, ch)) in text.char_indices().enumerate() {
         match (ch.is_whitespace(), start) {
-            (false, None) => start = Some(i),
-            (true, Some(s)) => {
-                out.push((text[..s].chars().count() + 1, &text[s..i]));
+            (false, None) => start = Some((i, column + 1)),
+            (true, Some((s, c))) => {
+                out.push((c, &text[s..i]));
                 start = None;
             }
             _ => {}
         }
     }
-    if let Some(s) = start {
-        out.push((text[..s].chars().count() + 1, &text[s..]));
+    if let Some((s, c)) = start {
+        out.push((c, &text[s..]));
     }
     out
 }
 
 struct Ctx<'a> {
     file: &'a str,
+    /// Whether the file's content may be quoted (not for a library the scene names).
+    quote: bool,
 }
 
 impl Ctx<'_> {
@@ -150,7 +172,26 @@ impl Ctx<'_> {
                 column,
             },
             message,
-            line_text: line.text.to_string(),
+            line_text: if self.quote {
+                line.text.to_string()
+            } else {
+                String::new()
+            },
+        }
+    }
+
+    /// A word of the file for a message: a short excerpt, or for a foreign file only a word
+    /// that looks like a keyword or a number (a secret never does), else "a word".
+    fn word(&self, w: &str) -> String {
+        let plain = w.len() <= 32
+            && w.bytes()
+                .all(|b| b.is_ascii_alphanumeric() || b"_.+-".contains(&b));
+        if self.quote {
+            format!("'{}'", excerpt(w))
+        } else if plain {
+            format!("'{w}'")
+        } else {
+            "a word".to_owned()
         }
     }
     fn loc(&self, line: &Line, column: usize) -> FileLoc {
@@ -186,10 +227,28 @@ fn numbers(
             _ => Err(c.err(
                 line,
                 col,
-                format!("expected a number in {what}, found '{s}'"),
+                format!("expected a number in {what}, found {}", c.word(s)),
             )),
         })
         .collect()
+}
+
+/// Appends to an array whose size comes from the file: running out of memory is an error at
+/// the line, never an abort.
+fn push<T>(c: &Ctx, line: &Line, v: &mut Vec<T>, x: T) -> Result<(), LoadError> {
+    v.try_reserve(1).map_err(|_| {
+        c.err(
+            line,
+            1,
+            format!(
+                "out of memory for {} elements of {} bytes",
+                v.len() + 1,
+                std::mem::size_of::<T>()
+            ),
+        )
+    })?;
+    v.push(x);
+    Ok(())
 }
 
 /// Resolves a 1-based or negative OBJ index against `count` elements.
@@ -210,43 +269,124 @@ fn luminance(c: Rgba) -> Real {
     0.2126 * c.x + 0.7152 * c.y + 0.0722 * c.z
 }
 
-/// A material from an MTL file, with its texture (made in the sink when first used).
-type NamedMaterial = (String, Material, Option<Texture>);
+/// A material from an MTL file, with its texture's slot in the [`TextureCache`].
+type NamedMaterial = (String, Material, Option<usize>);
 
-/// Reads an image file as a texture (PNG or JPEG), rows flipped so that v = 0 is the bottom.
-fn load_texture(path: &Path, wrap: Wrap) -> Result<Texture, String> {
-    let img = image::open(path)
-        .map_err(|e| format!("cannot read the texture {}: {e}", path.display()))?
-        .to_rgba32f();
-    let (w, h) = img.dimensions();
-    let mut texels = Vec::with_capacity(w as usize * h as usize);
-    for y in (0..h).rev() {
-        for x in 0..w {
-            texels.push(img.get_pixel(x, y).0);
+/// The textures of one load: each file decoded once (by real path and wrap), within the
+/// policy's per-texture limit and total budget.
+struct TextureCache<'p> {
+    policy: &'p FilePolicy,
+    /// Texels decoded so far.
+    texels: u64,
+    /// Slot of each decoded file.
+    by_file: HashMap<(PathBuf, bool), usize>,
+    /// Decoded textures, taken when the sink makes them.
+    slots: Vec<Option<Texture>>,
+}
+
+impl<'p> TextureCache<'p> {
+    fn new(policy: &'p FilePolicy) -> Self {
+        Self {
+            policy,
+            texels: 0,
+            by_file: HashMap::new(),
+            slots: Vec::new(),
         }
     }
-    Texture::image(w, h, texels, wrap)
-        .ok_or_else(|| format!("the texture {} is empty", path.display()))
+
+    /// The slot of the texture in `path`, decoding it the first time.
+    fn get(&mut self, path: &Path, wrap: Wrap) -> Result<usize, String> {
+        let real = std::fs::canonicalize(path)
+            .map_err(|e| format!("cannot read the texture {}: {e}", path.display()))?;
+        if let Some(&slot) = self.by_file.get(&(real.clone(), wrap == Wrap::Clamp)) {
+            return Ok(slot);
+        }
+        let texture = self.load(path, wrap)?;
+        self.slots.push(Some(texture));
+        self.by_file
+            .insert((real, wrap == Wrap::Clamp), self.slots.len() - 1);
+        Ok(self.slots.len() - 1)
+    }
+
+    /// Reads an image file as a texture (PNG or JPEG), rows flipped so that v = 0 is the
+    /// bottom: header first, then the decoder under limits for that size.
+    fn load(&mut self, path: &Path, wrap: Wrap) -> Result<Texture, String> {
+        let name = path.display();
+        let bytes = files::read_file(path, self.policy)
+            .map_err(|e| format!("cannot read the texture {name}: {}", e.reason()))?;
+        let reader = || {
+            image::ImageReader::new(std::io::Cursor::new(&bytes[..]))
+                .with_guessed_format()
+                .map_err(|e| format!("cannot read the texture {name}: {e}"))
+        };
+        let (w, h) = reader()?
+            .into_dimensions()
+            .map_err(|e| format!("cannot read the texture {name}: {e}"))?;
+        let n = w as u64 * h as u64;
+        if n == 0 {
+            return Err(format!("the texture {name} is empty"));
+        }
+        if n > self.policy.max_texture_texels {
+            return Err(format!(
+                "the texture {name} is {w}x{h}, more than the limit of {} texels a texture",
+                self.policy.max_texture_texels
+            ));
+        }
+        if self.texels + n > self.policy.texture_budget_texels {
+            return Err(format!(
+                "the texture {name} ({w}x{h}) would take the textures past their budget of {} texels",
+                self.policy.texture_budget_texels
+            ));
+        }
+        let mut limits = image::Limits::default();
+        limits.max_image_width = Some(w);
+        limits.max_image_height = Some(h);
+        // The largest decoded form (16-bit RGBA, 8 bytes a texel) and some room.
+        limits.max_alloc = Some(n * 8 + (1 << 20));
+        let mut decoder = reader()?;
+        decoder.limits(limits);
+        let img = decoder
+            .decode()
+            .map_err(|e| format!("cannot read the texture {name}: {e}"))?;
+        let oom = || format!("out of memory for the texture {name} ({w}x{h})");
+        let mut texels: Vec<[f32; 4]> = Vec::new();
+        texels.try_reserve_exact(n as usize).map_err(|_| oom())?;
+        if img.color().bytes_per_pixel() / img.color().channel_count() > 1 {
+            let img = img.into_rgba32f();
+            for y in (0..h).rev() {
+                texels.extend((0..w).map(|x| img.get_pixel(x, y).0));
+            }
+        } else {
+            let img = img.into_rgba8();
+            for y in (0..h).rev() {
+                texels.extend((0..w).map(|x| img.get_pixel(x, y).0.map(|c| c as f32 / 255.0)));
+            }
+        }
+        self.texels += n;
+        Texture::image(w, h, texels, wrap).ok_or_else(|| format!("the texture {name} is empty"))
+    }
 }
 
 /// A material being read: what `d`, `Tr` and `illum` said is applied when it ends.
 struct PendingMaterial {
     name: String,
     material: Material,
-    texture: Option<Texture>,
+    texture: Option<usize>,
     dissolve: Option<Real>,
     transparency: Option<Real>,
     illum: u32,
 }
 
-/// Parses an MTL file into named materials, with warnings.
+/// Parses an MTL file into named materials, with warnings. Its lines are never quoted (it is
+/// a file the scene names, perhaps not an MTL file at all).
 fn load_mtl(
     file: &str,
     text: &str,
     materials: &mut Vec<NamedMaterial>,
+    textures: &mut TextureCache,
     warnings: &mut Vec<Warning>,
 ) -> Result<(), LoadError> {
-    let c = Ctx { file };
+    let c = Ctx { file, quote: false };
     let mut unknown = BTreeSet::new();
     let mut current: Option<PendingMaterial> = None;
     let finish = |cur: Option<PendingMaterial>, out: &mut Vec<NamedMaterial>| {
@@ -310,7 +450,14 @@ fn load_mtl(
             ..
         }) = current.as_mut()
         else {
-            return Err(c.err(&line, col, format!("'{key}' before any 'newmtl'")));
+            return Err(c.err(
+                &line,
+                col,
+                format!(
+                    "expected 'newmtl' first, found {}: this does not look like an MTL library",
+                    c.word(key)
+                ),
+            ));
         };
         match key {
             "Ka" => m.ambient = colour(&w)?,
@@ -340,7 +487,7 @@ fn load_mtl(
                     c.err(
                         &line,
                         col,
-                        format!("expected a whole number after 'illum', found '{s}'"),
+                        format!("expected a whole number after 'illum', found {}", c.word(s)),
                     )
                 })?;
             }
@@ -354,7 +501,7 @@ fn load_mtl(
                     .parent()
                     .unwrap_or(Path::new("."))
                     .join(name);
-                match load_texture(&tex_path, if clamp { Wrap::Clamp } else { Wrap::Repeat }) {
+                match textures.get(&tex_path, if clamp { Wrap::Clamp } else { Wrap::Repeat }) {
                     Ok(t) => *texture = Some(t),
                     Err(e) => warnings.push(Warning {
                         loc: c.loc(&line, tcol),
@@ -367,7 +514,8 @@ fn load_mtl(
                     warnings.push(Warning {
                         loc: c.loc(&line, col),
                         message: format!(
-                            "MTL statement '{other}' is not used (and any more like it)"
+                            "MTL statement {} is not used (and any more like it)",
+                            c.word(other)
                         ),
                     });
                 }
@@ -379,15 +527,31 @@ fn load_mtl(
 }
 
 /// Loads OBJ `text` from `path` (for `mtllib` lookups and messages) into `sink`: size, lens,
-/// camera, a light, then the faces. The scene is left open for the caller to end.
+/// camera, a light, then the faces. The scene is left open for the caller to end. Files it
+/// names are read with [`FilePolicy::default`] (no sandbox).
 pub fn load_obj(
     path: &Path,
     text: &str,
     options: ObjOptions,
     sink: &mut dyn SceneSink,
 ) -> Result<LoadReport, LoadError> {
+    load_obj_with(path, text, options, &FilePolicy::default(), sink)
+}
+
+/// [`load_obj`], reading the files the OBJ names (MTL libraries, textures) by `policy`.
+pub fn load_obj_with(
+    path: &Path,
+    text: &str,
+    options: ObjOptions,
+    policy: &FilePolicy,
+    sink: &mut dyn SceneSink,
+) -> Result<LoadReport, LoadError> {
     let file = path.display().to_string();
-    let c = Ctx { file: &file };
+    let c = Ctx {
+        file: &file,
+        quote: true,
+    };
+    let mut textures = TextureCache::new(policy);
     let mut report = LoadReport {
         size: options.size,
         ..LoadReport::default()
@@ -409,15 +573,20 @@ pub fn load_obj(
         match key {
             "v" => {
                 let v = numbers(&c, &line, &w, 3, 3, "a vertex (v x y z)")?;
-                positions.push(Vec3::new(v[0], v[1], v[2]));
+                push(&c, &line, &mut positions, Vec3::new(v[0], v[1], v[2]))?;
             }
             "vt" => {
                 let v = numbers(&c, &line, &w, 1, 2, "a texture coordinate (vt u v)")?;
-                uvs.push(Vec2::new(v[0], *v.get(1).unwrap_or(&0.0)));
+                push(
+                    &c,
+                    &line,
+                    &mut uvs,
+                    Vec2::new(v[0], *v.get(1).unwrap_or(&0.0)),
+                )?;
             }
             "vn" => {
                 let v = numbers(&c, &line, &w, 3, 3, "a normal (vn x y z)")?;
-                normals.push(Vec3::new(v[0], v[1], v[2]));
+                push(&c, &line, &mut normals, Vec3::new(v[0], v[1], v[2]))?;
             }
             "f" => {
                 if w.len() < 4 {
@@ -462,11 +631,12 @@ pub fn load_obj(
                     }
                     corners.push(Corner { v, t, n });
                 }
-                faces.push(Face {
+                let face = Face {
                     corners,
                     material: current_material,
                     smoothing,
-                });
+                };
+                push(&c, &line, &mut faces, face)?;
             }
             "s" => {
                 smoothing = match w.get(1).map(|x| x.1) {
@@ -483,13 +653,16 @@ pub fn load_obj(
             "mtllib" => {
                 for &(col, name) in &w[1..] {
                     let mtl_path = path.parent().unwrap_or(Path::new(".")).join(name);
-                    match std::fs::read_to_string(&mtl_path) {
-                        Ok(mtl) => {
+                    match files::read_file(&mtl_path, policy) {
+                        Ok(bytes) => {
                             let before = materials.len();
+                            let mtl_file = mtl_path.display().to_string();
+                            let mtl = files::decode_text(&mtl_file, &bytes, false)?;
                             load_mtl(
-                                &mtl_path.display().to_string(),
+                                &mtl_file,
                                 &mtl,
                                 &mut materials,
+                                &mut textures,
                                 &mut report.warnings,
                             )?;
                             for (k, (name, _, _)) in materials.iter().enumerate().skip(before) {
@@ -499,8 +672,9 @@ pub fn load_obj(
                         Err(e) => report.warnings.push(Warning {
                             loc: c.loc(&line, col),
                             message: format!(
-                                "cannot read the material library {}: {e}; flat colours are used",
-                                mtl_path.display()
+                                "cannot read the material library {}: {}; flat colours are used",
+                                mtl_path.display(),
+                                e.reason()
                             ),
                         }),
                     }
@@ -620,15 +794,18 @@ pub fn load_obj(
 
     let mut current = usize::MAX;
     let mut texture_ids: HashMap<usize, u32> = HashMap::new();
+    let mut slots = textures.slots;
     let mut skipped = 0usize;
     for f in &faces {
         if f.material != current {
             current = f.material;
             let mut m = materials[current].1;
-            if let Some(t) = materials[current].2.take() {
-                texture_ids.insert(current, sink.create_texture(t).map_err(api)?);
+            if let Some(slot) = materials[current].2 {
+                if let Some(t) = slots[slot].take() {
+                    texture_ids.insert(slot, sink.create_texture(t).map_err(api)?);
+                }
+                m.texture = texture_ids.get(&slot).copied();
             }
-            m.texture = texture_ids.get(&current).copied();
             sink.set_material(m).map_err(api)?;
         }
         let corner_normal = |k: &Corner| -> Option<Vec3> {
@@ -652,7 +829,11 @@ pub fn load_obj(
         };
         let made = if pts.len() == 3 {
             usize::from(triangle(sink, [0, 1, 2]))
-        } else if !has_normals && !has_uvs && sink.create_polygon(&pts).is_ok() {
+        } else if pts.len() <= LARGE_FACE
+            && !has_normals
+            && !has_uvs
+            && sink.create_polygon(&pts).is_ok()
+        {
             1
         } else {
             ear_clip(&pts)

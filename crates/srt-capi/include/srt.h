@@ -10,6 +10,7 @@
 
 #ifndef SRT_H
 #define SRT_H
+#include <stddef.h> /* size_t, for srtReadnPixels */
 #ifdef __cplusplus
 extern "C" {
 #endif
@@ -145,7 +146,9 @@ typedef srtReal srtMatrix44[16];
 /*
  Creates the context (or resizes it) and opens a `width`×`height` window titled `title`
  (which may be null). With no display, or `SRT_HEADLESS` set, the window is an off-screen
- buffer and everything else works the same. `SRT_INVALID_VALUE` for a size ≤ 0.
+ buffer and everything else works the same. `SRT_INVALID_VALUE` for a size ≤ 0 or over
+ 2^28 pixels; `SRT_OUT_OF_MEMORY` when the window's and frame buffer's memory (20 bytes a
+ pixel) cannot be had, and the context is left as it was.
 
  # Safety
  `title` is null or a NUL-terminated string.
@@ -193,7 +196,8 @@ void srtFlip(void);
 /*
  Writes the framebuffer (rendering the ended scene first if needed) to a `.png` or `.ppm`
  (or `.pfm`) file, atomically. Returns 1 on success, 0 on failure with
- `SRT_INVALID_VALUE` (null path, unknown extension, or the file cannot be written).
+ `SRT_INVALID_VALUE` (null path, unknown extension, or the file cannot be written). The
+ path's bytes are the file's name exactly (on Unix they need not be UTF-8).
 
  # Safety
  `path` is null or a NUL-terminated string.
@@ -207,10 +211,23 @@ int srtSaveImage(const char *path);
  Renders the ended scene first if needed. `SRT_INVALID_ENUM` for another format or type;
  `SRT_INVALID_VALUE` for a null buffer, a negative size or a block outside the image.
 
+ **This call trusts the caller** that `pixels` has room for the block, as `glReadPixels`
+ does; `srtReadnPixels` takes the buffer's size and refuses a short one.
+
  # Safety
  `pixels` is null or has room for `width * height * channels` values of the given type.
  */
 void srtReadPixels(int x, int y, int width, int height, int format, int kind, void *pixels);
+
+/*
+ `srtReadPixels` with the size of `pixels` in bytes, as `glReadnPixels`: when the block
+ (`width * height * channels * (1 or 4)` bytes) does not fit in `bufsize`, nothing is written
+ and the error is `SRT_INVALID_OPERATION` (GL's code for it); otherwise as `srtReadPixels`.
+
+ # Safety
+ `pixels` is null or has room for `bufsize` bytes.
+ */
+void srtReadnPixels(int x, int y, int width, int height, int format, int kind, size_t bufsize, void *pixels);
 
 /*
  Takes the first error since the last call (`SRT_NO_ERROR` when there was none).
@@ -519,8 +536,9 @@ void srtTexWrap(int mode);
  Makes an image texture from `width`×`height` texels, rows from the bottom (t = 0) up, as
  `glTexImage2D`: `format` `SRT_RGBA` or `SRT_RGB`, `type` `SRT_UNSIGNED_BYTE` (0..255) or
  `SRT_FLOAT`. Returns its id (1 or more) for `srtBindTexture`, or 0 on error
- (`SRT_INVALID_ENUM` for a bad format or type, `SRT_INVALID_VALUE` for a null pointer or a
- size ≤ 0, or a NaN).
+ (`SRT_INVALID_ENUM` for a bad format or type, `SRT_INVALID_VALUE` for a null pointer, a
+ size ≤ 0 or over 2^28 texels, or a NaN; `SRT_OUT_OF_MEMORY` when its 16 bytes a texel
+ cannot be had).
 
  # Safety
  `pixels` is null or holds `width * height * channels` values of the given type.

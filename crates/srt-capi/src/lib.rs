@@ -11,7 +11,12 @@
 //!   crosses the boundary: every entry point catches unwinding, recovers the state, and
 //!   reports `SRT_OUT_OF_MEMORY` (the only way it can happen is an allocation failing).
 //! - The state is one global context, guarded by a lock, usable from any thread; the window
-//!   belongs to the thread that created it.
+//!   belongs to the thread that created it. A render does not hold the lock: the scene is
+//!   frozen, so the lock is taken to find what to render and again to store the image, and
+//!   `srtGetError` or any other call of another thread goes on meanwhile.
+//! - Buffers whose size comes from the caller (the window, frame buffer, textures, polygons)
+//!   are reserved without aborting: when memory cannot be had the call sets
+//!   `SRT_OUT_OF_MEMORY` and the program lives on.
 //!
 //! Rust code (such as the `srt` command line) uses the safe [`window`] module directly.
 #![allow(non_snake_case, non_camel_case_types)]
@@ -130,17 +135,9 @@ impl State {
         }
     }
 
-    /// Renders the ended scene into the framebuffer if it is not there yet (or `force`).
-    /// Errors are recorded.
-    fn draw(&mut self, force: bool) -> Result<(), ApiError> {
-        let r = self.try_draw(force);
-        if let Err(e) = r {
-            self.record(e);
-        }
-        r
-    }
-
-    fn try_draw(&mut self, force: bool) -> Result<(), ApiError> {
+    /// What [`draw`] must render: the ended scene and settings, or nothing when the
+    /// framebuffer already holds them (and not `force`).
+    fn draw_job(&mut self, force: bool) -> Result<Option<(Arc<Scene>, RenderSettings)>, ApiError> {
         let ctx = self.ctx.as_mut().ok_or(ApiError::InvalidOperation)?;
         if ctx.in_scene() {
             return Err(ApiError::InvalidOperation);
@@ -151,22 +148,65 @@ impl State {
             .drawn
             .as_ref()
             .is_some_and(|(s, r)| Arc::ptr_eq(s, &scene) && *r == settings);
-        if current && !force {
-            return Ok(());
-        }
-        let out = WINDOW.with(|w| match w.borrow_mut().as_mut() {
-            Some(window) if window.is_open() => window::render_into(window, ctx),
-            _ => ctx.render(),
-        })?;
-        self.framebuffer = Some(out.image);
-        self.drawn = Some((scene, settings));
-        Ok(())
+        Ok((!current || force).then_some((scene, settings)))
     }
+}
+
+/// Renders the ended scene into the framebuffer if it is not there yet (or `force`), holding
+/// the lock only to find the job and to store the image (the render itself runs unlocked, so
+/// other threads' calls are not blocked for its length). Errors are recorded.
+fn draw(force: bool) -> Result<(), ApiError> {
+    let Some((scene, settings)) = try_with_state(|s| match s.draw_job(force) {
+        Ok(job) => Ok(job),
+        Err(e) => {
+            s.record(e);
+            Err(e)
+        }
+    })?
+    else {
+        return Ok(());
+    };
+    let rendered = catch_unwind(AssertUnwindSafe(|| {
+        let render = |observer: window::TileObserver| {
+            srt_core::render::render_with(&scene, &settings, observer).map_err(ApiError::from)
+        };
+        WINDOW.with(|w| match w.borrow_mut().as_mut() {
+            Some(window) if window.is_open() => {
+                window::render_showing(window, &|_, _, _| {}, render)
+            }
+            _ => render(&|_, _, _| {}),
+        })
+    }))
+    .unwrap_or(Err(ApiError::OutOfMemory));
+    try_with_state(|s| match rendered {
+        Ok(out) => {
+            // Kept only if the context still has this size (another thread may have resized).
+            if s.ctx.as_ref().map(Context::size) == Some((settings.width, settings.height)) {
+                s.framebuffer = Some(out.image);
+                s.drawn = Some((scene, settings));
+            }
+            Ok(())
+        }
+        Err(e) => {
+            s.record(e);
+            Err(e)
+        }
+    })
+}
+
+/// Whether the context has an ended scene (which the reading calls render first).
+fn has_scene() -> bool {
+    with_state(|s| s.ctx.as_ref().is_some_and(|c| c.scene().is_some()))
 }
 
 /// Runs `f` on the state with the lock held, catching any panic (reported as
 /// `SRT_OUT_OF_MEMORY`) so that none crosses into C.
 fn with_state<R: Default>(f: impl FnOnce(&mut State) -> R) -> R {
+    try_with_state(|s| Ok(f(s))).unwrap_or_default()
+}
+
+/// [`with_state`] for results: a caught panic is `Err(OutOfMemory)`, also recorded.
+fn try_with_state<R>(f: impl FnOnce(&mut State) -> Result<R, ApiError>) -> Result<R, ApiError> {
     let r = catch_unwind(AssertUnwindSafe(|| {
         let mut guard = STATE.lock().unwrap_or_else(|e| e.into_inner());
         f(&mut guard)
@@ -174,7 +214,7 @@ fn with_state<R: Default>(f: impl FnOnce(&mut State) -> R) -> R {
     r.unwrap_or_else(|_| {
         let mut guard = STATE.lock().unwrap_or_else(|e| e.into_inner());
         guard.record(ApiError::OutOfMemory);
-        R::default()
+        Err(ApiError::OutOfMemory)
     })
 }
 
@@ -227,7 +267,9 @@ unsafe fn mat16(m: *const srtReal) -> Option<[Real; 16]> {
 
 /// Creates the context (or resizes it) and opens a `width`×`height` window titled `title`
 /// (which may be null). With no display, or `SRT_HEADLESS` set, the window is an off-screen
-/// buffer and everything else works the same. `SRT_INVALID_VALUE` for a size ≤ 0.
+/// buffer and everything else works the same. `SRT_INVALID_VALUE` for a size ≤ 0 or over
+/// 2^28 pixels; `SRT_OUT_OF_MEMORY` when the window's and frame buffer's memory (20 bytes a
+/// pixel) cannot be had, and the context is left as it was.
 ///
 /// # Safety
 /// `title` is null or a NUL-terminated string.
@@ -247,6 +289,22 @@ pub unsafe extern "C" fn srtCreateWindow(width: c_int, height: c_int, title: *co
             return;
         }
         let (w, h) = (width as u32, height as u32);
+        if Context::with_size(w, h).is_err() {
+            s.record(ApiError::InvalidValue);
+            return;
+        }
+        // The window's buffer, and room for the frame buffer a render will need.
+        let Some(window) = Window::try_open(&title, w, h) else {
+            s.record(ApiError::OutOfMemory);
+            return;
+        };
+        if Vec::<[f32; 4]>::new()
+            .try_reserve_exact(w as usize * h as usize)
+            .is_err()
+        {
+            s.record(ApiError::OutOfMemory);
+            return;
+        }
         let made = match s.ctx.as_mut() {
             Some(c) => c.set_size(w, h),
             None => Context::with_size(w, h).map(|c| s.ctx = Some(c)),
@@ -257,7 +315,7 @@ pub unsafe extern "C" fn srtCreateWindow(width: c_int, height: c_int, title: *co
         }
         s.framebuffer = None;
         s.drawn = None;
-        WINDOW.with(|cell| *cell.borrow_mut() = Some(Window::open(&title, w, h)));
+        WINDOW.with(|cell| *cell.borrow_mut() = Some(window));
     })
 }
 
@@ -288,16 +346,18 @@ pub extern "C" fn srtClear() {
         Some(c) => {
             let (w, h) = c.size();
             let clear = c.clear_value();
-            s.framebuffer = Some(Image::new(
-                w,
-                h,
-                [
-                    clear.x as f32,
-                    clear.y as f32,
-                    clear.z as f32,
-                    clear.w as f32,
-                ],
-            ));
+            let fill = [
+                clear.x as f32,
+                clear.y as f32,
+                clear.z as f32,
+                clear.w as f32,
+            ];
+            // The old frame is let go first, so that two are never held.
+            s.framebuffer = None;
+            match Image::try_new(w, h, fill) {
+                Some(img) => s.framebuffer = Some(img),
+                None => s.record(ApiError::OutOfMemory),
+            }
         }
         None => s.record(ApiError::InvalidOperation),
     })
@@ -306,9 +366,7 @@ pub extern "C" fn srtClear() {
 /// Renders the ended scene into the framebuffer (showing tiles in the window as they finish).
 #[no_mangle]
 pub extern "C" fn srtDrawScene() {
-    with_state(|s| {
-        let _ = s.draw(true);
-    })
+    let _ = draw(true);
 }
 
 /// Shows the framebuffer in the window, rendering the ended scene first if `srtDrawScene` has
@@ -316,10 +374,10 @@ pub extern "C" fn srtDrawScene() {
 /// srtPaintBuffer(); srtFlip();` both render once).
 #[no_mangle]
 pub extern "C" fn srtPaintBuffer() {
+    if has_scene() {
+        let _ = draw(false);
+    }
     with_state(|s| {
-        if s.ctx.as_ref().is_some_and(|c| c.scene().is_some()) {
-            let _ = s.draw(false);
-        }
         match (&s.framebuffer, s.ctx.is_some()) {
             (Some(img), _) => WINDOW.with(|w| w.borrow_mut().as_mut().map(|w| w.set_image(img))),
             (None, true) => None,
@@ -344,7 +402,8 @@ pub extern "C" fn srtFlip() {
 
 /// Writes the framebuffer (rendering the ended scene first if needed) to a `.png` or `.ppm`
 /// (or `.pfm`) file, atomically. Returns 1 on success, 0 on failure with
-/// `SRT_INVALID_VALUE` (null path, unknown extension, or the file cannot be written).
+/// `SRT_INVALID_VALUE` (null path, unknown extension, or the file cannot be written). The
+/// path's bytes are the file's name exactly (on Unix they need not be UTF-8).
 ///
 /// # Safety
 /// `path` is null or a NUL-terminated string.
@@ -354,25 +413,22 @@ pub unsafe extern "C" fn srtSaveImage(path: *const c_char) -> c_int {
         None
     } else {
         // SAFETY: the caller promises a NUL-terminated string.
-        Some(
-            unsafe { CStr::from_ptr(path) }
-                .to_string_lossy()
-                .into_owned(),
-        )
+        let bytes = unsafe { CStr::from_ptr(path) }.to_bytes();
+        path_from_bytes(bytes)
     };
+    if path.is_some() && has_scene() && draw(false).is_err() {
+        return 0;
+    }
     with_state(|s| {
         let Some(path) = path else {
             s.record(ApiError::InvalidValue);
             return 0;
         };
-        if s.ctx.as_ref().is_some_and(|c| c.scene().is_some()) && s.draw(false).is_err() {
-            return 0;
-        }
         let Some(img) = s.framebuffer.as_ref() else {
             s.record(ApiError::InvalidOperation);
             return 0;
         };
-        match img.save(path.as_ref(), PngOptions::default()) {
+        match img.save(&path, PngOptions::default()) {
             Ok(()) => 1,
             Err(_) => {
                 s.record(ApiError::InvalidValue);
@@ -382,11 +438,28 @@ pub unsafe extern "C" fn srtSaveImage(path: *const c_char) -> c_int {
     })
 }
 
+/// A C path's bytes as a path: exactly those bytes on Unix; elsewhere it must be UTF-8 (else
+/// `None`: an error, never a different name).
+fn path_from_bytes(bytes: &[u8]) -> Option<std::path::PathBuf> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::ffi::OsStrExt;
+        Some(std::ffi::OsStr::from_bytes(bytes).into())
+    }
+    #[cfg(not(unix))]
+    {
+        std::str::from_utf8(bytes).ok().map(Into::into)
+    }
+}
+
 /// Copies a `width`×`height` block of the framebuffer whose lower-left corner is (`x`, `y`)
 /// into `pixels`, as `glReadPixels` does: rows from the bottom up, `format` `SRT_RGBA` or
 /// `SRT_RGB`, `type` `SRT_UNSIGNED_BYTE` or `SRT_FLOAT` (values as they are, clamped to 0..1).
 /// Renders the ended scene first if needed. `SRT_INVALID_ENUM` for another format or type;
 /// `SRT_INVALID_VALUE` for a null buffer, a negative size or a block outside the image.
+///
+/// **This call trusts the caller** that `pixels` has room for the block, as `glReadPixels`
+/// does; `srtReadnPixels` takes the buffer's size and refuses a short one.
 ///
 /// # Safety
 /// `pixels` is null or has room for `width * height * channels` values of the given type.
@@ -400,21 +473,78 @@ pub unsafe extern "C" fn srtReadPixels(
     kind: c_int,
     pixels: *mut c_void,
 ) {
-    with_state(|s| {
-        let channels = match format {
+    // SAFETY: forwarded from the caller, who promises room for the block.
+    unsafe { read_pixels(x, y, width, height, format, kind, None, pixels) }
+}
+
+/// `srtReadPixels` with the size of `pixels` in bytes, as `glReadnPixels`: when the block
+/// (`width * height * channels * (1 or 4)` bytes) does not fit in `bufsize`, nothing is written
+/// and the error is `SRT_INVALID_OPERATION` (GL's code for it); otherwise as `srtReadPixels`.
+///
+/// # Safety
+/// `pixels` is null or has room for `bufsize` bytes.
+#[no_mangle]
+pub unsafe extern "C" fn srtReadnPixels(
+    x: c_int,
+    y: c_int,
+    width: c_int,
+    height: c_int,
+    format: c_int,
+    kind: c_int,
+    bufsize: usize,
+    pixels: *mut c_void,
+) {
+    // SAFETY: forwarded from the caller, who promises `bufsize` bytes.
+    unsafe { read_pixels(x, y, width, height, format, kind, Some(bufsize), pixels) }
+}
+
+/// Both reading calls; `bufsize` is `None` for the one that trusts the caller.
+///
+/// # Safety
+/// `pixels` is null or has room for `bufsize` bytes (or the whole block when `None`).
+#[allow(clippy::too_many_arguments)]
+unsafe fn read_pixels(
+    x: c_int,
+    y: c_int,
+    width: c_int,
+    height: c_int,
+    format: c_int,
+    kind: c_int,
+    bufsize: Option<usize>,
+    pixels: *mut c_void,
+) {
+    let checked = with_state(|s| {
+        let channels: u64 = match format {
             SRT_RGBA => 4,
             SRT_RGB => 3,
-            _ => return s.record(ApiError::InvalidEnum),
+            _ => {
+                s.record(ApiError::InvalidEnum);
+                return None;
+            }
         };
         if kind != SRT_UNSIGNED_BYTE && kind != SRT_FLOAT {
-            return s.record(ApiError::InvalidEnum);
+            s.record(ApiError::InvalidEnum);
+            return None;
         }
         if pixels.is_null() || x < 0 || y < 0 || width < 0 || height < 0 {
-            return s.record(ApiError::InvalidValue);
+            s.record(ApiError::InvalidValue);
+            return None;
         }
-        if s.ctx.as_ref().is_some_and(|c| c.scene().is_some()) && s.draw(false).is_err() {
-            return;
+        let size = if kind == SRT_UNSIGNED_BYTE { 1 } else { 4 };
+        let needed = width as u64 * height as u64 * channels * size;
+        if bufsize.is_some_and(|b| (b as u64) < needed) {
+            s.record(ApiError::InvalidOperation);
+            return None;
         }
+        Some(channels as usize)
+    });
+    let Some(channels) = checked else {
+        return;
+    };
+    if has_scene() && draw(false).is_err() {
+        return;
+    }
+    with_state(|s| {
         let Some(img) = s.framebuffer.as_ref() else {
             return s.record(ApiError::InvalidOperation);
         };
@@ -424,8 +554,9 @@ pub unsafe extern "C" fn srtReadPixels(
         }
         let count = (w * h) as usize * channels;
         let mut k = 0;
-        // SAFETY: the caller promises room for `count` values of the chosen type; the two
-        // slices are made only for that type.
+        // SAFETY: the caller promises room for `count` values of the chosen type (checked
+        // against `bufsize` above when it was given); the two slices are made only for that
+        // type.
         let (mut bytes, mut floats) = if kind == SRT_UNSIGNED_BYTE {
             (
                 Some(unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, count) }),
@@ -893,16 +1024,19 @@ pub unsafe extern "C" fn srtCreatePolygon(vertices: *const srtVector3, count: c_
     } else {
         // SAFETY: non-null, and the caller promises `count` readable vertices.
         let s = unsafe { std::slice::from_raw_parts(vertices, count as usize) };
-        Some(
-            s.iter()
-                .map(|v| Vec3::new(v.x as Real, v.y as Real, v.z as Real))
-                .collect::<Vec<_>>(),
-        )
+        let mut points = Vec::new();
+        Some(points.try_reserve_exact(s.len()).map(|_| {
+            points.extend(
+                s.iter()
+                    .map(|v| Vec3::new(v.x as Real, v.y as Real, v.z as Real)),
+            );
+            points
+        }))
     };
-    with_context(|c| {
-        points
-            .ok_or(ApiError::InvalidValue)
-            .and_then(|p| c.create_polygon(&p))
+    with_context(|c| match points {
+        None => Err(ApiError::InvalidValue),
+        Some(Err(_)) => Err(ApiError::OutOfMemory),
+        Some(Ok(p)) => c.create_polygon(&p),
     });
 }
 
@@ -970,8 +1104,9 @@ pub extern "C" fn srtTexWrap(mode: c_int) {
 /// Makes an image texture from `width`×`height` texels, rows from the bottom (t = 0) up, as
 /// `glTexImage2D`: `format` `SRT_RGBA` or `SRT_RGB`, `type` `SRT_UNSIGNED_BYTE` (0..255) or
 /// `SRT_FLOAT`. Returns its id (1 or more) for `srtBindTexture`, or 0 on error
-/// (`SRT_INVALID_ENUM` for a bad format or type, `SRT_INVALID_VALUE` for a null pointer or a
-/// size ≤ 0, or a NaN).
+/// (`SRT_INVALID_ENUM` for a bad format or type, `SRT_INVALID_VALUE` for a null pointer, a
+/// size ≤ 0 or over 2^28 texels, or a NaN; `SRT_OUT_OF_MEMORY` when its 16 bytes a texel
+/// cannot be had).
 ///
 /// # Safety
 /// `pixels` is null or holds `width * height * channels` values of the given type.
@@ -997,21 +1132,31 @@ pub unsafe extern "C" fn srtTexImage2D(
     {
         Err(ApiError::InvalidValue)
     } else {
-        let count = width as usize * height as usize * channels;
-        let values: Vec<f32> = if kind == SRT_UNSIGNED_BYTE {
-            // SAFETY: the caller promises `count` bytes.
-            unsafe { std::slice::from_raw_parts(pixels as *const u8, count) }
-                .iter()
-                .map(|&b| b as f32 / 255.0)
-                .collect()
-        } else {
-            // SAFETY: the caller promises `count` floats.
-            unsafe { std::slice::from_raw_parts(pixels as *const f32, count) }.to_vec()
-        };
-        Ok(values
-            .chunks_exact(channels)
-            .map(|c| [c[0], c[1], c[2], if channels == 4 { c[3] } else { 1.0 }])
-            .collect::<Vec<[f32; 4]>>())
+        let texels = width as usize * height as usize;
+        let count = texels * channels;
+        let texel = |c: &[f32]| [c[0], c[1], c[2], if channels == 4 { c[3] } else { 1.0 }];
+        let mut out: Vec<[f32; 4]> = Vec::new();
+        match out.try_reserve_exact(texels) {
+            Err(_) => Err(ApiError::OutOfMemory),
+            Ok(()) => {
+                if kind == SRT_UNSIGNED_BYTE {
+                    // SAFETY: the caller promises `count` bytes.
+                    let bytes = unsafe { std::slice::from_raw_parts(pixels as *const u8, count) };
+                    out.extend(bytes.chunks_exact(channels).map(|b| {
+                        let mut c = [1.0f32; 4];
+                        for (v, &b) in c.iter_mut().zip(b) {
+                            *v = b as f32 / 255.0;
+                        }
+                        texel(&c)
+                    }));
+                } else {
+                    // SAFETY: the caller promises `count` floats.
+                    let floats = unsafe { std::slice::from_raw_parts(pixels as *const f32, count) };
+                    out.extend(floats.chunks_exact(channels).map(texel));
+                }
+                Ok(out)
+            }
+        }
     };
     with_state(|s| {
         let wrap = s.wrap;
@@ -1019,7 +1164,11 @@ pub unsafe extern "C" fn srtTexImage2D(
             s.record(ApiError::InvalidOperation);
             return 0;
         };
-        match read.and_then(|texels| ctx.tex_image_2d(width as u32, height as u32, &texels, wrap)) {
+        // The texels go into the texture as they are (no second copy).
+        let made = read.and_then(|texels| {
+            Texture::image(width as u32, height as u32, texels, wrap).ok_or(ApiError::InvalidValue)
+        });
+        match made.and_then(|t| ctx.create_texture(t)) {
             Ok(id) => id as c_int + 1,
             Err(e) => {
                 ctx.record_error(e);

@@ -48,12 +48,30 @@ fn pack(p: [f32; 4]) -> u32 {
 
 impl Window {
     /// Opens a window of `width`×`height` titled `title`, or a headless buffer when there is no
-    /// display, `SRT_HEADLESS` is set, or the window cannot be made.
+    /// display, `SRT_HEADLESS` is set, or the window cannot be made. When even the buffer's
+    /// memory cannot be had, the window is headless with no buffer (the render that follows
+    /// reports the memory it lacks).
     pub fn open(title: &str, width: u32, height: u32) -> Window {
+        Self::try_open(title, width, height).unwrap_or_else(|| Window {
+            handle: None,
+            buffer: Vec::new(),
+            width: 0,
+            height: 0,
+            why_headless: Some(format!(
+                "out of memory for a {width}x{height} window buffer"
+            )),
+        })
+    }
+
+    /// [`Window::open`], or `None` when the window's buffer (4 bytes a pixel) cannot be had.
+    pub fn try_open(title: &str, width: u32, height: u32) -> Option<Window> {
         let (w, h) = (width as usize, height as usize);
+        let mut buffer = Vec::new();
+        buffer.try_reserve_exact(w.checked_mul(h)?).ok()?;
+        buffer.resize(w * h, 0);
         let mut window = Window {
             handle: None,
-            buffer: vec![0; w * h],
+            buffer,
             width: w,
             height: h,
             why_headless: None,
@@ -74,7 +92,7 @@ impl Window {
                 Err(e) => window.why_headless = Some(format!("cannot open a window: {e}")),
             }
         }
-        window
+        Some(window)
     }
 
     /// Why the window is headless, or `None` for a real window.
@@ -162,8 +180,23 @@ pub fn render_into_with(
     ctx: &mut Context,
     on_tile: &(dyn Fn(&Tile, usize, usize) + Sync),
 ) -> ApiResult<RenderOutput> {
+    render_showing(window, on_tile, |observer| ctx.render_with(observer))
+}
+
+/// A tile observer, as the renderer takes it.
+pub type TileObserver<'a> = &'a (dyn Fn(&Tile, usize, usize) + Sync);
+
+/// Runs `render` (which must pass each finished tile to the observer it is given) while
+/// `window` shows the tiles as they come, then shows the whole image. Headless, it just
+/// renders. For renders that are not a context's (the C API renders a frozen scene without
+/// holding its lock).
+pub fn render_showing(
+    window: &mut Window,
+    on_tile: TileObserver,
+    render: impl FnOnce(TileObserver) -> ApiResult<RenderOutput> + Send,
+) -> ApiResult<RenderOutput> {
     if window.handle.is_none() {
-        let out = ctx.render_with(on_tile)?;
+        let out = render(on_tile)?;
         window.set_image(&out.image);
         return Ok(out);
     }
@@ -172,7 +205,7 @@ pub fn render_into_with(
     let done = AtomicBool::new(false);
     let result = std::thread::scope(|s| {
         let worker = s.spawn(|| {
-            let out = ctx.render_with(&|tile: &Tile, done, total| {
+            let out = render(&|tile: &Tile, done, total| {
                 on_tile(tile, done, total);
                 if tile.x as usize + tile.width as usize <= w
                     && tile.y as usize + tile.height as usize <= h

@@ -6,7 +6,7 @@ CFLAGS ?= -O2 -Wall -Wextra -pedantic -std=c89
 CPPFLAGS += -I../../crates/srt-capi/include
 LDLIBS += $(TARGET)/libsrt.a -lpthread -ldl -lm
 
-PROGRAMS = seed demo errors many_scenes
+PROGRAMS = seed demo errors many_scenes hostile
 
 all: $(PROGRAMS)
 

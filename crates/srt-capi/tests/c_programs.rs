@@ -128,3 +128,28 @@ fn a_thousand_scenes_do_not_grow_the_process() {
     let out = run(&build("many_scenes", Link::Shared, &out_dir()), &[]);
     assert!(out.contains("after 1000"), "{out}");
 }
+
+#[test]
+fn hostile_sizes_short_buffers_odd_names_and_threads() {
+    // Under a 1 GiB address space: the sizes that cannot be had must be SRT_OUT_OF_MEMORY,
+    // never an abort (see examples/c/hostile.c for every check).
+    let dir = out_dir().join("hostile");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let exe = build("hostile", Link::Static, &out_dir());
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg("ulimit -v 1048576 && exec \"$0\" \"$1\"")
+        .arg(&exe)
+        .arg(&dir)
+        .env("SRT_HEADLESS", "1")
+        .output()
+        .unwrap();
+    let text = format!(
+        "{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(out.status.success(), "{:?}: {text}", out.status);
+    assert!(text.contains("all hostile checks passed"), "{text}");
+}

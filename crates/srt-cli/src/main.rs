@@ -16,6 +16,8 @@ use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
+mod safety;
+
 const EXIT_SCENE: u8 = 3;
 const EXIT_RENDER: u8 = 4;
 
@@ -91,6 +93,8 @@ struct Output {
     /// No progress and no statistics.
     #[arg(short, long)]
     quiet: bool,
+    #[command(flatten)]
+    safety: safety::Safety,
 }
 
 fn parse_size(s: &str) -> Result<(u32, u32), String> {
@@ -140,6 +144,7 @@ fn fail(code: u8, msg: impl std::fmt::Display) -> ExitCode {
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
+    safety::remove_temporary_files_on_signals();
     let mut ctx = Context::default();
     let parse_start = Instant::now();
     let (out, opts, build_scene): (PathBuf, Output, SceneBuilder) = match cli.command {
@@ -175,12 +180,12 @@ fn main() -> ExitCode {
                 target: output.target.map(vec3),
                 fov: output.fov as Real,
             };
+            let policy = output.safety.policy(&scene);
             (
                 out,
                 output,
                 Box::new(move |ctx: &mut Context| {
-                    let text = std::fs::read_to_string(&scene)
-                        .map_err(|e| format!("cannot read {}: {e}", scene.display()))?;
+                    let text = safety::read_scene(&scene, &policy)?;
                     let name = scene.display().to_string();
                     match srt_io::detect_format(&text) {
                         Some(srt_io::Format::Nff) => {
@@ -189,7 +194,7 @@ fn main() -> ExitCode {
                             finish_load(ctx, loaded)
                         }
                         Some(srt_io::Format::Obj) => {
-                            let loaded = srt_io::load_obj(&scene, &text, obj, ctx);
+                            let loaded = srt_io::load_obj_with(&scene, &text, obj, &policy, ctx);
                             finish_load(ctx, loaded)
                         }
                         None => Err(format!(
@@ -222,6 +227,15 @@ fn main() -> ExitCode {
     }
     let rendered = match render(&mut ctx, window.as_mut(), opts.quiet) {
         Ok(r) => r,
+        Err(srt_api::ApiError::OutOfMemory) => {
+            let bytes = srt_core::image::Image::bytes_for(w, h);
+            return fail(
+                EXIT_RENDER,
+                format!(
+                    "rendering failed: out of memory for the {w}x{h} frame buffer ({bytes} bytes)"
+                ),
+            );
+        }
         Err(e) => return fail(EXIT_RENDER, format!("rendering failed: {e}")),
     };
     let options = PngOptions {

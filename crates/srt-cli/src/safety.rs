@@ -1,0 +1,87 @@
+//! What `srt` does for scenes from strangers: the files a scene may name (the sandbox, on by
+//! default), texture limits, reading the scene file itself, and signals.
+//!
+//! - **Sandbox (default on):** files an OBJ names (`mtllib`, `map_Kd`) must be inside the
+//!   scene file's folder tree, symlinks resolved; `--no-sandbox` lifts this. The scene file
+//!   itself may be anywhere the user names.
+//! - Every file is read only if it is a regular file (a FIFO, device or directory is refused
+//!   by name) and at most 1 GiB; errors name the file and never show a library's content.
+//! - Textures over `--texture-limit` megatexels (64 by default: 1 GiB as RGBA floats) or past
+//!   `--texture-budget` in all (128) are skipped with a warning naming the file, and the flat
+//!   colour is used.
+//! - SIGINT and SIGTERM remove the temporary file of an image being written, then `srt` exits
+//!   with 128 + the signal's number; the output file is left as it was.
+
+use clap::Args;
+use srt_io::FilePolicy;
+use std::path::Path;
+
+/// The options that bound what a scene may read.
+#[derive(Args, Debug, Clone)]
+pub struct Safety {
+    /// Let an OBJ's mtllib and map_Kd name files outside the scene's folder (refused by
+    /// default).
+    #[arg(long)]
+    no_sandbox: bool,
+    /// The most megatexels (2^20 texels) one texture may have; larger ones are skipped.
+    #[arg(long, default_value_t = 64.0, value_parser = parse_megatexels)]
+    texture_limit: f64,
+    /// The most megatexels all of a scene's textures may have together.
+    #[arg(long, default_value_t = 128.0, value_parser = parse_megatexels)]
+    texture_budget: f64,
+}
+
+fn parse_megatexels(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v >= 0.0 && v <= 1e6 => Ok(v),
+        _ => Err(format!(
+            "'{s}' is not a number of megatexels from 0 to 1000000"
+        )),
+    }
+}
+
+impl Safety {
+    /// The file policy for loading `scene`.
+    pub fn policy(&self, scene: &Path) -> FilePolicy {
+        let base = if self.no_sandbox {
+            FilePolicy::default()
+        } else {
+            FilePolicy::sandboxed_to(scene)
+        };
+        FilePolicy {
+            max_texture_texels: (self.texture_limit * (1u64 << 20) as f64) as u64,
+            texture_budget_texels: (self.texture_budget * (1u64 << 20) as f64) as u64,
+            ..base
+        }
+    }
+}
+
+/// Reads the scene file named on the command line as text, by the policy's rules for files
+/// (a regular file, the size cap; UTF-8 with comments opaque); the message names the file.
+pub fn read_scene(scene: &Path, policy: &FilePolicy) -> Result<String, String> {
+    let anywhere = FilePolicy {
+        sandbox: None,
+        ..policy.clone()
+    };
+    let bytes = srt_io::read_file(scene, &anywhere).map_err(|e| e.to_string())?;
+    let name = scene.display().to_string();
+    srt_io::decode_text(&name, &bytes, true)
+        .map(|t| t.into_owned())
+        .map_err(|e| e.to_string())
+}
+
+/// On SIGINT or SIGTERM: remove the temporary file of an image being written, say so, and
+/// exit with 128 + the signal. Without the handler the process would die leaving it behind.
+pub fn remove_temporary_files_on_signals() {
+    use signal_hook::consts::{SIGINT, SIGTERM};
+    let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM]) else {
+        return;
+    };
+    std::thread::spawn(move || {
+        if let Some(signal) = signals.forever().next() {
+            srt_core::image::remove_unfinished_files();
+            eprintln!("srt: stopped by signal {signal}; no output was written");
+            std::process::exit(128 + signal);
+        }
+    });
+}

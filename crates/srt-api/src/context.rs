@@ -637,7 +637,8 @@ impl Context {
     }
 
     /// An image texture from RGBA texels, rows from `v = 0` (`glTexImage2D`); `InvalidValue` if
-    /// the size does not match or a value is not finite.
+    /// the size does not match or a value is not finite, `OutOfMemory` if the copy cannot be
+    /// had.
     pub fn tex_image_2d(
         &mut self,
         width: u32,
@@ -645,7 +646,12 @@ impl Context {
         texels: &[[f32; 4]],
         wrap: Wrap,
     ) -> ApiResult<u32> {
-        let r = Texture::image(width, height, texels.to_vec(), wrap).ok_or(ApiError::InvalidValue);
+        let r = (|| {
+            let mut owned = Vec::new();
+            owned.try_reserve_exact(texels.len())?;
+            owned.extend_from_slice(texels);
+            Texture::image(width, height, owned, wrap).ok_or(ApiError::InvalidValue)
+        })();
         let t = self.check(r)?;
         self.create_texture(t)
     }

@@ -274,6 +274,56 @@ mod tests {
     }
 
     #[test]
+    fn mirror_glass_ray_trees_are_bounded_at_any_depth() {
+        use crate::material::Material;
+        use crate::math::Transform;
+        use crate::scene::{Scene, SceneParts};
+        use crate::shape::{Shape, Sphere};
+        // Concentric spheres of reflectivity 1 and transmission 1, the ray starting between
+        // them: each hit spawns two children of the parent's full weight, so without the
+        // shared cutoff a depth of 64 meant up to 2^63 rays. `mirror` adds an outer mirror
+        // sphere, so that no ray ever escapes.
+        let scene = |mirror: bool| {
+            let mut parts = SceneParts::default();
+            let glass = Material {
+                reflectivity: 1.0,
+                transmission: 1.0,
+                refraction_index: 1.5,
+                ..Material::default()
+            };
+            for radius in [1.0, 2.0] {
+                let m = parts.add_material(glass);
+                let s = Sphere::new(&Transform::IDENTITY, Vec3::ZERO, radius).unwrap();
+                parts.add_shape(Shape::Sphere(s), m);
+            }
+            if mirror {
+                let m = parts.add_material(Material {
+                    reflectivity: 1.0,
+                    ..Material::default()
+                });
+                let s = Sphere::new(&Transform::IDENTITY, Vec3::ZERO, 10.0).unwrap();
+                parts.add_shape(Shape::Sphere(s), m);
+            }
+            Scene::new(parts)
+        };
+        let ray = Ray::new(
+            Vec3::new(0.0, 0.0, 1.5),
+            Vec3::new(0.3, 0.1, -1.0).normalize(),
+        );
+        let glass = scene(false);
+        let mut tracer = Tracer::new(&glass, 64, 1.0 / 255.0);
+        assert!(tracer.trace_primary(&ray).is_finite());
+        // Weights halve at each hit: 8 levels, at most 2 + 4 + … + 256 = 510 children.
+        assert!(tracer.counts.secondary > 8, "{:?}", tracer.counts);
+        assert!(tracer.counts.secondary <= 510, "{:?}", tracer.counts);
+        // With no cutoff and no way out, the budget ends it.
+        let closed = scene(true);
+        let mut unbounded = Tracer::new(&closed, 64, 0.0);
+        unbounded.trace_primary(&ray);
+        assert_eq!(unbounded.counts.secondary, MAX_SECONDARY_RAYS as u64);
+    }
+
+    #[test]
     fn fresnel_at_normal_incidence() {
         // ((1 - 1.5) / (1 + 1.5))² = 0.04
         assert_relative_eq!(fresnel_dielectric(1.0, 1.0 / 1.5), 0.04, epsilon = 1e-6);

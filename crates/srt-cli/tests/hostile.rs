@@ -158,8 +158,8 @@ fn image_bombs_are_skipped_with_a_warning_before_they_are_decoded() {
     let jpg = jpeg(13_000, 13_000);
     assert!(jpg.len() < 200, "{} bytes", jpg.len());
     std::fs::write(dir.join("big.jpg"), jpg).unwrap();
-    let bomb = png(30_000, 30_000, 1);
-    assert!(bomb.len() < 200_000);
+    let bomb = png(30_000, 30_000, 0);
+    assert!(bomb.len() < 200, "{} bytes", bomb.len());
     std::fs::write(dir.join("big.png"), bomb).unwrap();
     for (texture, size) in [("big.jpg", "13000x13000"), ("big.png", "30000x30000")] {
         textured_obj(&dir, texture);

@@ -2,18 +2,68 @@
 //! is wrong for concave faces).
 //!
 //! Plain ear clipping is quadratic, so a polygon of more than [`SMALL_POLYGON`] vertices is
-//! triangulated by the `earcut` crate (georust's port of Mapbox's earcut: ear clipping over a
-//! z-order curve hash, about O(n log n) on real outlines; a million vertices take well under a
-//! second) in the same plane, and its triangles are turned to the polygon's winding.
+//! triangulated otherwise, in bounded time:
+//! - **nearly convex** (no corner turning back by more than about half a degree, one turn in
+//!   all: circles, discs, the rounded outlines of scanned faces, even with their coordinates
+//!   rounded): by halving, in linear time: every other corner is cut off as a triangle, and
+//!   again on what is left, so the triangles stay well shaped (a fan would make slivers);
+//! - concave, up to [`MAX_CONCAVE`] vertices: by the `earcut` crate (georust's port of
+//!   Mapbox's earcut: ear clipping over a z-order hash, fast on real outlines but quadratic on
+//!   adversarial ones, about 1 s at the cap), its triangles turned to the polygon's winding;
+//! - a concave polygon past that gives no triangles: the loader reports it as skipped.
 
 use srt_core::math::{Real, Vec2, Vec3};
 
 /// Polygons up to this many vertices are ear clipped here; larger ones by `earcut`.
 pub const SMALL_POLYGON: usize = 64;
 
-/// The most vertices triangulated (earcut's node storage has 32-bit offsets); a larger
-/// polygon gives no triangles, so it is reported as degenerate.
+/// The most vertices triangulated; a larger polygon gives no triangles, so it is reported as
+/// degenerate.
 const MAX_VERTICES: usize = 1 << 24;
+
+/// The most vertices of a concave polygon handed to `earcut`, whose worst case is quadratic
+/// (a 2^15-vertex star takes about a second).
+pub const MAX_CONCAVE: usize = 1 << 15;
+
+/// Whether the outline `p` (counter-clockwise) turns left or nearly straight at every corner
+/// (back by at most about half a degree, which rounded coordinates need) and once in all.
+fn nearly_convex(p: &[Vec2]) -> bool {
+    let n = p.len();
+    let mut turning = 0.0f64;
+    for i in 0..n {
+        let (a, b, c) = (p[(i + n - 1) % n], p[i], p[(i + 1) % n]);
+        let (e1, e2) = (b - a, c - b);
+        let turn = (e1.perp_dot(e2) as f64).atan2(e1.dot(e2) as f64);
+        if turn < -0.01 {
+            return false;
+        }
+        turning += turn;
+    }
+    (turning - std::f64::consts::TAU).abs() < 0.01
+}
+
+/// Triangles of a convex outline by halving: cut off every other corner, then again on what is
+/// left; `n - 2` triangles in linear time, in the outline's winding.
+fn halving(n: usize) -> Vec<[usize; 3]> {
+    let mut out = Vec::with_capacity(n - 2);
+    let mut idx: Vec<usize> = (0..n).collect();
+    while idx.len() > 3 {
+        let m = idx.len();
+        for j in 0..m / 2 {
+            if 2 * j + 2 <= m && (2 * j + 2 < m || m % 2 == 0) {
+                out.push([idx[2 * j], idx[2 * j + 1], idx[(2 * j + 2) % m]]);
+            }
+        }
+        idx = idx.into_iter().step_by(2).collect();
+        if m % 2 == 0 && idx.len() == 2 {
+            return out;
+        }
+    }
+    if idx.len() == 3 {
+        out.push([idx[0], idx[1], idx[2]]);
+    }
+    out
+}
 
 /// Triangles of a large polygon from `earcut`, counter-clockwise in the plane like `p`.
 fn earcut_large(p: &[Vec2]) -> Vec<[usize; 3]> {
@@ -63,7 +113,13 @@ pub fn ear_clip(vertices: &[Vec3]) -> Vec<[usize; 3]> {
         .map(|v| Vec2::new(v.dot(u), v.dot(w)))
         .collect();
     if n > SMALL_POLYGON {
-        return earcut_large(&p);
+        return if nearly_convex(&p) {
+            halving(n)
+        } else if n <= MAX_CONCAVE {
+            earcut_large(&p)
+        } else {
+            Vec::new()
+        };
     }
     let cross = |a: Vec2, b: Vec2, c: Vec2| (b - a).perp_dot(c - a);
     let mut idx: Vec<usize> = (0..n).collect();
@@ -157,7 +213,7 @@ mod tests {
 
     #[test]
     fn large_polygons_are_covered_exactly_in_their_winding() {
-        for n in [SMALL_POLYGON + 2, 1000, 20_000] {
+        for n in [SMALL_POLYGON + 2, 1000, 8000] {
             let vs = star(n);
             let tris = ear_clip(&vs);
             assert_eq!(tris.len(), n - 2, "n = {n}");
@@ -173,6 +229,37 @@ mod tests {
                 .iter()
                 .all(|t| { (vs[t[1]] - vs[t[0]]).cross(vs[t[2]] - vs[t[0]]).dot(normal) > 0.0 }));
         }
+    }
+
+    #[test]
+    fn rounded_circles_are_halved_into_well_shaped_triangles() {
+        for n in [SMALL_POLYGON + 1, 1000, 1001, 1 << 18] {
+            // Coordinates rounded to 7 decimals: tiny concavities everywhere.
+            let vs: Vec<Vec3> = (0..n)
+                .map(|i| {
+                    let a = i as f64 / n as f64 * std::f64::consts::TAU;
+                    let r = |v: f64| ((v * 1e7).round() / 1e7) as Real;
+                    Vec3::new(r(a.cos()), r(a.sin()), 0.0)
+                })
+                .collect();
+            let tris = ear_clip(&vs);
+            assert_eq!(tris.len(), n - 2, "n = {n}");
+            let circle = (n as Real) * 0.5 * (std::f64::consts::TAU as Real / n as Real).sin();
+            assert!((area(&vs, &tris) - circle).abs() < 1e-4, "n = {n}");
+            let mut used = vec![0usize; n];
+            for t in &tris {
+                for &i in t {
+                    used[i] += 1;
+                }
+            }
+            assert!(used.iter().all(|&u| u > 0), "every vertex is a corner");
+        }
+    }
+
+    #[test]
+    fn a_huge_concave_outline_is_refused_in_bounded_time() {
+        let vs = star(MAX_CONCAVE + 2);
+        assert!(ear_clip(&vs).is_empty());
     }
 
     #[test]

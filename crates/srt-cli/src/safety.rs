@@ -65,9 +65,7 @@ pub fn read_scene(scene: &Path, policy: &FilePolicy) -> Result<String, String> {
     };
     let bytes = srt_io::read_file(scene, &anywhere).map_err(|e| e.to_string())?;
     let name = scene.display().to_string();
-    srt_io::decode_text(&name, &bytes, true)
-        .map(|t| t.into_owned())
-        .map_err(|e| e.to_string())
+    srt_io::decode_text_owned(&name, bytes, true).map_err(|e| e.to_string())
 }
 
 /// On SIGINT or SIGTERM: remove the temporary file of an image being written, say so, and

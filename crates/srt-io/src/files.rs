@@ -303,6 +303,20 @@ pub fn decode_text<'a>(
     }
 }
 
+/// [`decode_text`] of bytes the caller owns: valid UTF-8 becomes the `String` in place, so a
+/// large scene file is not held twice.
+pub fn decode_text_owned(file: &str, mut bytes: Vec<u8>, quote: bool) -> Result<String, LoadError> {
+    let in_place = match decode_text(file, &bytes, quote)? {
+        Cow::Borrowed(s) => Some(bytes.len() - s.len()),
+        Cow::Owned(s) => return Ok(s),
+    };
+    if let Some(bom) = in_place {
+        bytes.drain(..bom);
+    }
+    Ok(String::from_utf8(bytes)
+        .unwrap_or_else(|e| String::from_utf8_lossy(e.as_bytes()).into_owned()))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -310,6 +324,8 @@ mod tests {
     #[test]
     fn bom_is_skipped_and_comment_bytes_are_opaque() {
         assert_eq!(decode_text("a", b"\xEF\xBB\xBFv\n", true).unwrap(), "v\n");
+        let owned = decode_text_owned("a", b"\xEF\xBB\xBFv\n".to_vec(), true).unwrap();
+        assert_eq!(owned, "v\n");
         let latin1 = b"# caf\xE9 au lait\nv 1 2 3 # \xFF\xFE\n";
         assert_eq!(
             decode_text("a", latin1, true).unwrap(),

@@ -27,7 +27,9 @@ mod tokens;
 mod triangulate;
 
 pub use error::{FileLoc, LoadError, Warning};
-pub use files::{check_sandbox, decode_text, open_regular, read_file, FileError, FilePolicy};
+pub use files::{
+    check_sandbox, decode_text, decode_text_owned, open_regular, read_file, FileError, FilePolicy,
+};
 pub use nff::{load_nff, LoadReport, NffOptions};
 pub use obj::{load_obj, load_obj_with, ObjOptions};
 pub use triangulate::ear_clip;

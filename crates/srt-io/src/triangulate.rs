@@ -3,10 +3,10 @@
 //!
 //! Plain ear clipping is quadratic, so a polygon of more than [`SMALL_POLYGON`] vertices is
 //! triangulated otherwise, in bounded time:
-//! - **nearly convex** (no corner turning back by more than about half a degree, one turn in
-//!   all: circles, discs, the rounded outlines of scanned faces, even with their coordinates
-//!   rounded): by halving, in linear time: every other corner is cut off as a triangle, and
-//!   again on what is left, so the triangles stay well shaped (a fan would make slivers);
+//! - **convex** (within a tolerance, so that circles and discs whose coordinates were rounded
+//!   pass): by halving, in linear time: every other corner is cut off as a triangle, and again
+//!   on what is left, so the triangles stay well shaped (a fan would make slivers); every cut
+//!   is checked to turn left, so a dent or a bay sends the polygon to the next rule;
 //! - concave, up to [`MAX_CONCAVE`] vertices: by the `earcut` crate (georust's port of
 //!   Mapbox's earcut: ear clipping over a z-order hash, fast on real outlines but quadratic on
 //!   adversarial ones, about 1 s at the cap), its triangles turned to the polygon's winding;
@@ -25,44 +25,48 @@ const MAX_VERTICES: usize = 1 << 24;
 /// (a 2^15-vertex star takes about a second).
 pub const MAX_CONCAVE: usize = 1 << 15;
 
-/// Whether the outline `p` (counter-clockwise) turns left or nearly straight at every corner
-/// (back by at most about half a degree, which rounded coordinates need) and once in all.
-fn nearly_convex(p: &[Vec2]) -> bool {
+/// Triangles of a convex outline `p` (counter-clockwise) by halving: cut off every other
+/// corner, then again on what is left; `n - 2` triangles in linear time, in the outline's
+/// winding, well shaped (a fan would make slivers). `None` unless the outline turns once in
+/// all and every corner cut, at every level, turns left or straight within a tolerance of
+/// 1e-9 of the squared diameter (so rounded coordinates pass, a dent or a bay does not).
+fn halving(p: &[Vec2]) -> Option<Vec<[usize; 3]>> {
     let n = p.len();
     let mut turning = 0.0f64;
     for i in 0..n {
         let (a, b, c) = (p[(i + n - 1) % n], p[i], p[(i + 1) % n]);
         let (e1, e2) = (b - a, c - b);
-        let turn = (e1.perp_dot(e2) as f64).atan2(e1.dot(e2) as f64);
-        if turn < -0.01 {
-            return false;
-        }
-        turning += turn;
+        turning += (e1.perp_dot(e2) as f64).atan2(e1.dot(e2) as f64);
     }
-    (turning - std::f64::consts::TAU).abs() < 0.01
-}
-
-/// Triangles of a convex outline by halving: cut off every other corner, then again on what is
-/// left; `n - 2` triangles in linear time, in the outline's winding.
-fn halving(n: usize) -> Vec<[usize; 3]> {
+    if (turning - std::f64::consts::TAU).abs() > 0.01 {
+        return None;
+    }
+    let (lo, hi) = p
+        .iter()
+        .fold((p[0], p[0]), |(lo, hi), &q| (lo.min(q), hi.max(q)));
+    let tolerance = -1e-9 * (hi - lo).length_squared();
+    let cut = |t: [usize; 3], out: &mut Vec<[usize; 3]>| {
+        let (a, b, c) = (p[t[0]], p[t[1]], p[t[2]]);
+        out.push(t);
+        (b - a).perp_dot(c - a) >= tolerance
+    };
     let mut out = Vec::with_capacity(n - 2);
     let mut idx: Vec<usize> = (0..n).collect();
     while idx.len() > 3 {
         let m = idx.len();
-        for j in 0..m / 2 {
-            if 2 * j + 2 <= m && (2 * j + 2 < m || m % 2 == 0) {
-                out.push([idx[2 * j], idx[2 * j + 1], idx[(2 * j + 2) % m]]);
+        // Corners 1, 3, 5, … are cut; with an even count the last triangle closes on corner 0.
+        let last = if m % 2 == 0 { m / 2 } else { (m - 1) / 2 };
+        for j in 0..last {
+            if !cut([idx[2 * j], idx[2 * j + 1], idx[(2 * j + 2) % m]], &mut out) {
+                return None;
             }
         }
         idx = idx.into_iter().step_by(2).collect();
-        if m % 2 == 0 && idx.len() == 2 {
-            return out;
+        if idx.len() < 3 {
+            return Some(out);
         }
     }
-    if idx.len() == 3 {
-        out.push([idx[0], idx[1], idx[2]]);
-    }
-    out
+    cut([idx[0], idx[1], idx[2]], &mut out).then_some(out)
 }
 
 /// Triangles of a large polygon from `earcut`, counter-clockwise in the plane like `p`.
@@ -113,12 +117,10 @@ pub fn ear_clip(vertices: &[Vec3]) -> Vec<[usize; 3]> {
         .map(|v| Vec2::new(v.dot(u), v.dot(w)))
         .collect();
     if n > SMALL_POLYGON {
-        return if nearly_convex(&p) {
-            halving(n)
-        } else if n <= MAX_CONCAVE {
-            earcut_large(&p)
-        } else {
-            Vec::new()
+        return match halving(&p) {
+            Some(tris) => tris,
+            None if n <= MAX_CONCAVE => earcut_large(&p),
+            None => Vec::new(),
         };
     }
     let cross = |a: Vec2, b: Vec2, c: Vec2| (b - a).perp_dot(c - a);
@@ -254,6 +256,29 @@ mod tests {
             }
             assert!(used.iter().all(|&u| u > 0), "every vertex is a corner");
         }
+    }
+
+    #[test]
+    fn a_crescent_is_not_halved() {
+        // A finely tessellated crescent: every corner turns by little, but the inner arc bends
+        // the wrong way, so halving would fill its bay; earcut covers it exactly.
+        let n = 400;
+        let mut vs = Vec::new();
+        for i in 0..n {
+            let a = i as Real / n as Real * 3.0;
+            vs.push(Vec3::new(a.cos() * 2.0, a.sin() * 2.0, 0.0));
+        }
+        for i in 0..n {
+            let a = 3.0 - i as Real / n as Real * 3.0;
+            vs.push(Vec3::new(a.cos() * 1.8, a.sin() * 1.8, 0.0));
+        }
+        let tris = ear_clip(&vs);
+        let ring = 0.5 * 3.0 * (2.0 * 2.0 - 1.8 * 1.8);
+        assert!(
+            (area(&vs, &tris) - ring).abs() < 0.01 * ring,
+            "{}",
+            area(&vs, &tris)
+        );
     }
 
     #[test]

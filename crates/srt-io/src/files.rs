@@ -166,7 +166,7 @@ pub fn check_sandbox(path: &Path, policy: &FilePolicy) -> Result<(), FileError> 
     if real.starts_with(&root_real) {
         Ok(())
     } else {
-        Err(FileError::OutsideSandbox(path.to_path_buf(), root.clone()))
+        Err(FileError::OutsideSandbox(path.to_path_buf(), root_real))
     }
 }
 

@@ -33,7 +33,7 @@ pub struct Safety {
 
 fn parse_megatexels(s: &str) -> Result<f64, String> {
     match s.parse::<f64>() {
-        Ok(v) if v >= 0.0 && v <= 1e6 => Ok(v),
+        Ok(v) if (0.0..=1e6).contains(&v) => Ok(v),
         _ => Err(format!(
             "'{s}' is not a number of megatexels from 0 to 1000000"
         )),

@@ -293,11 +293,8 @@ pub unsafe extern "C" fn srtCreateWindow(width: c_int, height: c_int, title: *co
             s.record(ApiError::InvalidValue);
             return;
         }
-        // The window's buffer, and room for the frame buffer a render will need.
-        let Some(window) = Window::try_open(&title, w, h) else {
-            s.record(ApiError::OutOfMemory);
-            return;
-        };
+        // Room for the frame buffer a render will need (asked first: it is the larger, and
+        // asking touches no memory), then the window's buffer.
         if Vec::<[f32; 4]>::new()
             .try_reserve_exact(w as usize * h as usize)
             .is_err()
@@ -305,6 +302,10 @@ pub unsafe extern "C" fn srtCreateWindow(width: c_int, height: c_int, title: *co
             s.record(ApiError::OutOfMemory);
             return;
         }
+        let Some(window) = Window::try_open(&title, w, h) else {
+            s.record(ApiError::OutOfMemory);
+            return;
+        };
         let made = match s.ctx.as_mut() {
             Some(c) => c.set_size(w, h),
             None => Context::with_size(w, h).map(|c| s.ctx = Some(c)),

@@ -225,7 +225,13 @@ mod tests {
             let fan: Real = (0..n)
                 .map(|i| 0.5 * (vs[i] - o).cross(vs[(i + 1) % n] - o).length())
                 .sum();
-            assert!((area(&vs, &tris) - fan).abs() < 1e-6 * fan, "n = {n}");
+            // Summing thousands of areas: f32 keeps about 3 digits of the total.
+            let tolerance = if std::mem::size_of::<Real>() == 4 {
+                1e-3
+            } else {
+                1e-6
+            };
+            assert!((area(&vs, &tris) - fan).abs() < tolerance * fan, "n = {n}");
             let normal = (vs[0] - o).cross(vs[1] - o);
             assert!(tris
                 .iter()

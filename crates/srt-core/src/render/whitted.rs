@@ -17,12 +17,23 @@
 //!   `t (1 - F)` transmitted.
 //! - Primary rays have depth 1; a hit spawns children only while `depth < max_depth`, and not
 //!   a child whose weight along the path falls below the cutoff (POV-Ray's `adc_bailout`).
+//! - **The work of one camera ray is bounded.** For the cutoff, the weights of a hit's two
+//!   children are `weight · r / s` and `weight · t / s` with `s = max(1, r + t)`: reflection and
+//!   transmission together never weigh more than their parent (the colour still adds `r` and
+//!   `t` in full). So at each depth the traced rays weigh at most 1 in all, and at most
+//!   `1 / cutoff` (255) of them are traced per depth; a material with `r = t = 1` halves the
+//!   weight at each hit and stops after 8 levels whatever the depth limit. On top of that, one
+//!   camera ray traces at most [`MAX_SECONDARY_RAYS`] reflected and refracted rays (depth
+//!   first); the rest are not traced.
 //! - Secondary rays start off the surface by [`OFFSET_RELATIVE`] times the hit's magnitude, so
 //!   there is no acne at any scale.
 
 use crate::material::{Material, SpecularModel};
 use crate::math::{Ray, Real, Rgba, Vec3, OFFSET_RELATIVE};
 use crate::scene::Scene;
+
+/// The most reflected and refracted rays that one camera ray may spawn (its ray tree's budget).
+pub const MAX_SECONDARY_RAYS: u32 = 1024;
 
 /// Counts of rays traced, by kind.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -54,6 +65,8 @@ pub struct Tracer<'a> {
     scene: &'a Scene,
     max_depth: u32,
     cutoff: Real,
+    /// Secondary rays the current camera ray may still spawn.
+    budget: u32,
     /// The rays traced so far.
     pub counts: RayCounts,
 }
@@ -65,6 +78,7 @@ impl<'a> Tracer<'a> {
             scene,
             max_depth,
             cutoff,
+            budget: MAX_SECONDARY_RAYS,
             counts: RayCounts::default(),
         }
     }
@@ -72,6 +86,7 @@ impl<'a> Tracer<'a> {
     /// The colour seen along a camera ray (not clamped).
     pub fn trace_primary(&mut self, ray: &Ray) -> Rgba {
         self.counts.primary += 1;
+        self.budget = MAX_SECONDARY_RAYS;
         self.trace(ray, 1, 1.0)
     }
 
@@ -133,27 +148,36 @@ impl<'a> Tracer<'a> {
                     }
                 }
             }
-            if r > 0.0 && weight * r >= self.cutoff {
+            // Reflection and transmission together weigh at most their parent (module docs).
+            let share = weight / (r + tr).max(1.0);
+            if r > 0.0 && share * r >= self.cutoff && self.take_budget() {
                 let mut dir = reflect(d, ns);
                 if dir.dot(n) <= 0.0 {
                     dir = reflect(d, n);
                 }
                 self.counts.secondary += 1;
-                let c = self.trace(&Ray::new(p + n * eps, dir), depth + 1, weight * r);
+                let c = self.trace(&Ray::new(p + n * eps, dir), depth + 1, share * r);
                 color += c.truncate() * r;
             }
             if let Some(dir) = refracted {
                 // Per channel: the filter colour tints what is seen through the surface.
                 let tint = m.filter * tr;
                 let w = tint.max_element();
-                if w > 0.0 && weight * w >= self.cutoff {
+                if w > 0.0 && share * w >= self.cutoff && self.take_budget() {
                     self.counts.secondary += 1;
-                    let c = self.trace(&Ray::new(p - n * eps, dir), depth + 1, weight * w);
+                    let c = self.trace(&Ray::new(p - n * eps, dir), depth + 1, share * w);
                     color += c.truncate() * tint;
                 }
             }
         }
         color.extend(alpha)
+    }
+
+    /// Takes one secondary ray from the camera ray's budget; false when it is spent.
+    fn take_budget(&mut self) -> bool {
+        let left = self.budget > 0;
+        self.budget = self.budget.saturating_sub(1);
+        left
     }
 
     /// The local part: emission, ambient, and each light's diffuse and specular with shadows.
@@ -256,6 +280,56 @@ mod tests {
         assert!(refract(at(critical - 0.01), Vec3::Y, 1.5).is_some());
         assert!(refract(at(critical + 0.01), Vec3::Y, 1.5).is_none());
         assert_eq!(fresnel_dielectric((critical + 0.01).cos(), 1.5), 1.0);
+    }
+
+    #[test]
+    fn mirror_glass_ray_trees_are_bounded_at_any_depth() {
+        use crate::material::Material;
+        use crate::math::Transform;
+        use crate::scene::{Scene, SceneParts};
+        use crate::shape::{Shape, Sphere};
+        // Concentric spheres of reflectivity 1 and transmission 1, the ray starting between
+        // them: each hit spawns two children of the parent's full weight, so without the
+        // shared cutoff a depth of 64 meant up to 2^63 rays. `mirror` adds an outer mirror
+        // sphere, so that no ray ever escapes.
+        let scene = |mirror: bool| {
+            let mut parts = SceneParts::default();
+            let glass = Material {
+                reflectivity: 1.0,
+                transmission: 1.0,
+                refraction_index: 1.5,
+                ..Material::default()
+            };
+            for radius in [1.0, 2.0] {
+                let m = parts.add_material(glass);
+                let s = Sphere::new(&Transform::IDENTITY, Vec3::ZERO, radius).unwrap();
+                parts.add_shape(Shape::Sphere(s), m);
+            }
+            if mirror {
+                let m = parts.add_material(Material {
+                    reflectivity: 1.0,
+                    ..Material::default()
+                });
+                let s = Sphere::new(&Transform::IDENTITY, Vec3::ZERO, 10.0).unwrap();
+                parts.add_shape(Shape::Sphere(s), m);
+            }
+            Scene::new(parts)
+        };
+        let ray = Ray::new(
+            Vec3::new(0.0, 0.0, 1.5),
+            Vec3::new(0.3, 0.1, -1.0).normalize(),
+        );
+        let glass = scene(false);
+        let mut tracer = Tracer::new(&glass, 64, 1.0 / 255.0);
+        assert!(tracer.trace_primary(&ray).is_finite());
+        // Weights halve at each hit: 8 levels, at most 2 + 4 + … + 256 = 510 children.
+        assert!(tracer.counts.secondary > 8, "{:?}", tracer.counts);
+        assert!(tracer.counts.secondary <= 510, "{:?}", tracer.counts);
+        // With no cutoff and no way out, the budget ends it.
+        let closed = scene(true);
+        let mut unbounded = Tracer::new(&closed, 64, 0.0);
+        unbounded.trace_primary(&ray);
+        assert_eq!(unbounded.counts.secondary, MAX_SECONDARY_RAYS as u64);
     }
 
     #[test]

@@ -81,6 +81,7 @@ pub struct Context {
     error: Option<ApiError>,
     textures: Vec<Arc<Texture>>,
     aov: Option<Aov>,
+    transparent_background: bool,
 }
 
 impl Default for Context {
@@ -134,6 +135,7 @@ impl Context {
             error: None,
             textures: Vec::new(),
             aov: None,
+            transparent_background: false,
         })
     }
 
@@ -709,6 +711,13 @@ impl Context {
         self.set_state(true, |c| c.aov = aov)
     }
 
+    /// Makes camera rays that hit nothing transparent (alpha 0) and edges coverage-weighted
+    /// with straight alpha, for images composited later
+    /// ([`RenderSettings::transparent_background`]); off by default.
+    pub fn transparent_background(&mut self, on: bool) -> ApiResult {
+        self.set_state(true, |c| c.transparent_background = on)
+    }
+
     /// The render settings that the state describes.
     pub fn render_settings(&self) -> RenderSettings {
         let n = self.super_sampling_n;
@@ -727,6 +736,7 @@ impl Context {
             max_depth: self.max_depth,
             threads: self.threads,
             aov: self.aov,
+            transparent_background: self.transparent_background,
             ..RenderSettings::default()
         }
     }

@@ -1,4 +1,10 @@
-//! The framebuffer and its files: PNG (8-bit RGB or RGBA, linear or sRGB), PFM and PPM.
+//! The framebuffer and its files: PNG (8-bit RGB or RGBA, linear or sRGB), PPM, PFM (colour
+//! `PF` or one channel `Pf`), OpenEXR (32-bit float RGB or RGBA) and Radiance HDR.
+//!
+//! The framebuffer's alpha is straight (not premultiplied), as PNG defines it; OpenEXR defines
+//! premultiplied colours, so [`Image::write_exr`] multiplies the colour by alpha as it writes.
+//! The float formats (PFM, EXR, HDR) hold the linear values: `srgb` applies to PNG only.
+//!
 //! Every file is written to a temporary name beside the target and renamed into place, so a
 //! failed write never leaves a half-written image under the real name.
 //!
@@ -19,6 +25,44 @@ pub struct Image {
     height: u32,
     pixels: Vec<[f32; 4]>,
 }
+
+/// The image files [`Image::save`] writes, known by their extension.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ImageFormat {
+    /// `.png`: 8-bit RGB, or RGBA with `alpha`.
+    Png,
+    /// `.ppm`: binary P6, 8-bit RGB.
+    Ppm,
+    /// `.pfm`: float RGB (`PF`).
+    Pfm,
+    /// `.exr`: OpenEXR, 32-bit float RGB, or premultiplied RGBA with `alpha`.
+    Exr,
+    /// `.hdr`: Radiance RGBE.
+    Hdr,
+}
+
+impl ImageFormat {
+    /// The format a path's extension names (any case), or `None`.
+    pub fn from_path(path: &Path) -> Option<Self> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        Some(match ext.as_str() {
+            "png" => Self::Png,
+            "ppm" => Self::Ppm,
+            "pfm" => Self::Pfm,
+            "exr" => Self::Exr,
+            "hdr" => Self::Hdr,
+            _ => return None,
+        })
+    }
+
+    /// Whether the format keeps float values (no clamping or quantising).
+    pub fn is_float(self) -> bool {
+        matches!(self, Self::Pfm | Self::Exr | Self::Hdr)
+    }
+}
+
+/// The extensions [`Image::save`] knows, for messages.
+pub const KNOWN_EXTENSIONS: &str = ".png, .ppm, .pfm, .exr or .hdr";
 
 /// How PNG output encodes the values.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -143,20 +187,70 @@ impl Image {
         })
     }
 
-    /// Writes by extension: `.png` (with `options`), `.ppm`, or `.pfm`.
+    /// Writes a one-channel PFM (`Pf`: channel `channel` of each pixel, little-endian, rows
+    /// bottom to top), atomically: what depth buffers are stored as.
+    pub fn write_pfm_channel(&self, path: &Path, channel: usize) -> io::Result<()> {
+        let channel = channel.min(3);
+        write_atomically(path, |w| {
+            write!(w, "Pf\n{} {}\n-1.0\n", self.width, self.height)?;
+            for y in (0..self.height).rev() {
+                for x in 0..self.width {
+                    w.write_all(&self.pixel(x, y)[channel].to_le_bytes())?;
+                }
+            }
+            Ok(())
+        })
+    }
+
+    /// Writes an OpenEXR file of 32-bit floats, atomically: RGB, or with `alpha` RGBA with the
+    /// colour premultiplied by alpha (OpenEXR's convention).
+    pub fn write_exr(&self, path: &Path, alpha: bool) -> io::Result<()> {
+        use image::ImageEncoder;
+        let (data, color): (Vec<f32>, _) = if alpha {
+            let premultiplied = self
+                .pixels
+                .iter()
+                .flat_map(|p| [p[0] * p[3], p[1] * p[3], p[2] * p[3], p[3]]);
+            (premultiplied.collect(), image::ExtendedColorType::Rgba32F)
+        } else {
+            let rgb = self.pixels.iter().flat_map(|p| [p[0], p[1], p[2]]);
+            (rgb.collect(), image::ExtendedColorType::Rgb32F)
+        };
+        let bytes: Vec<u8> = data.iter().flat_map(|v| v.to_ne_bytes()).collect();
+        write_atomically(path, |w| {
+            image::codecs::openexr::OpenExrEncoder::new(w)
+                .write_image(&bytes, self.width, self.height, color)
+                .map_err(io::Error::other)
+        })
+    }
+
+    /// Writes a Radiance HDR (RGBE) file, atomically; negative values become 0.
+    pub fn write_hdr(&self, path: &Path) -> io::Result<()> {
+        let rgb: Vec<image::Rgb<f32>> = self
+            .pixels
+            .iter()
+            .map(|p| image::Rgb([p[0].max(0.0), p[1].max(0.0), p[2].max(0.0)]))
+            .collect();
+        write_atomically(path, |w| {
+            image::codecs::hdr::HdrEncoder::new(w)
+                .encode(&rgb, self.width as usize, self.height as usize)
+                .map_err(io::Error::other)
+        })
+    }
+
+    /// Writes by extension ([`ImageFormat::from_path`]): `.png` (with `options`), `.ppm`,
+    /// `.pfm`, `.exr` (with `options.alpha`) or `.hdr`.
     pub fn save(&self, path: &Path, options: PngOptions) -> io::Result<()> {
-        let ext = path
-            .extension()
-            .and_then(|e| e.to_str())
-            .map(str::to_ascii_lowercase);
-        match ext.as_deref() {
-            Some("png") => self.write_png(path, options),
-            Some("ppm") => self.write_ppm(path),
-            Some("pfm") => self.write_pfm(path),
-            _ => Err(io::Error::new(
+        match ImageFormat::from_path(path) {
+            Some(ImageFormat::Png) => self.write_png(path, options),
+            Some(ImageFormat::Ppm) => self.write_ppm(path),
+            Some(ImageFormat::Pfm) => self.write_pfm(path),
+            Some(ImageFormat::Exr) => self.write_exr(path, options.alpha),
+            Some(ImageFormat::Hdr) => self.write_hdr(path),
+            None => Err(io::Error::new(
                 io::ErrorKind::InvalidInput,
                 format!(
-                    "{}: unknown image type (use .png, .ppm or .pfm)",
+                    "{}: unknown image type (use {KNOWN_EXTENSIONS})",
                     path.display()
                 ),
             )),
@@ -261,6 +355,52 @@ mod tests {
             .filter(|e| e.file_name().to_string_lossy().ends_with(".tmp"))
             .collect();
         assert!(leftovers.is_empty());
+        fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn formats_are_known_by_extension() {
+        assert_eq!(ImageFormat::from_path("a/B.EXR".as_ref()), Some(ImageFormat::Exr));
+        assert_eq!(ImageFormat::from_path("x.hdr".as_ref()), Some(ImageFormat::Hdr));
+        assert_eq!(ImageFormat::from_path("x.jpg".as_ref()), None);
+        assert_eq!(ImageFormat::from_path("x".as_ref()), None);
+        assert!(ImageFormat::Exr.is_float() && !ImageFormat::Png.is_float());
+    }
+
+    #[test]
+    fn exr_hdr_and_one_channel_pfm_round_trip() {
+        let dir = std::env::temp_dir().join(format!("srt-image-float-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let mut img = Image::new(3, 2, [0.0, 0.0, 0.0, 0.0]);
+        img.set_pixel(0, 0, [2.0, 0.5, 0.25, 1.0]);
+        img.set_pixel(2, 1, [0.8, 0.4, 0.2, 0.5]);
+        // EXR with alpha: float values kept, colour premultiplied by alpha.
+        let exr = dir.join("a.exr");
+        img.write_exr(&exr, true).unwrap();
+        let back = image::open(&exr).unwrap().into_rgba32f();
+        assert_eq!(back.dimensions(), (3, 2));
+        assert_eq!(back.get_pixel(0, 0).0, [2.0, 0.5, 0.25, 1.0]);
+        assert_eq!(back.get_pixel(2, 1).0, [0.4, 0.2, 0.1, 0.5]);
+        assert_eq!(back.get_pixel(1, 0).0[3], 0.0);
+        // HDR: RGBE keeps about 1 % and values above 1.
+        let hdr = dir.join("a.hdr");
+        img.save(&hdr, PngOptions::default()).unwrap();
+        let back = image::open(&hdr).unwrap().into_rgb32f();
+        let p = back.get_pixel(0, 0).0;
+        assert!((p[0] - 2.0).abs() < 0.02 && (p[1] - 0.5).abs() < 0.01, "{p:?}");
+        // One-channel PFM: header Pf, bottom row first.
+        let pfm = dir.join("d.pfm");
+        img.write_pfm_channel(&pfm, 0).unwrap();
+        let bytes = fs::read(&pfm).unwrap();
+        let header = b"Pf\n3 2\n-1.0\n";
+        assert_eq!(&bytes[..header.len()], header);
+        assert_eq!(bytes.len(), header.len() + 3 * 2 * 4);
+        let value = |i: usize| {
+            let at = header.len() + 4 * i;
+            f32::from_le_bytes(bytes[at..at + 4].try_into().unwrap())
+        };
+        assert_eq!((value(3), value(2)), (2.0, 0.8), "row 0 comes last");
+        assert!(img.save(&dir.join("a.tiff"), PngOptions::default()).is_err());
         fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -42,6 +42,12 @@ pub struct RenderSettings {
     pub tile_size: u32,
     /// Render a debug channel of the centre rays instead of the colour.
     pub aov: Option<Aov>,
+    /// Camera rays that hit nothing are transparent (alpha 0, whatever the clear colour's
+    /// alpha), and a pixel's colour is the alpha-weighted mean of its samples, so the
+    /// background does not bleed into the edges: straight (not premultiplied) alpha, with the
+    /// fraction of samples that hit as the alpha of an edge. Reflections and refractions still
+    /// see the clear colour. Off, a pixel is the plain mean of its samples (GL's rule).
+    pub transparent_background: bool,
 }
 
 /// A debug channel ("arbitrary output variable") of the primary rays through pixel centres,
@@ -57,22 +63,30 @@ pub enum Aov {
     Id,
 }
 
-/// Maps a raw AOV image to displayable colours: depth to grey (near is bright, 0 for no hit,
-/// scaled by the farthest hit), normals to `n / 2 + 1/2`, ids to distinct hashed colours.
+/// Maps a raw AOV image to displayable colours: depth to grey over the visible range (the
+/// nearest hit white, the farthest 0.2, no hit black), normals to `n / 2 + 1/2`, ids to
+/// distinct hashed colours.
 pub fn display_aov(image: &Image, aov: Aov) -> Image {
-    let far = image
+    let (near, far) = image
         .pixels()
         .iter()
         .map(|p| p[0])
         .filter(|d| d.is_finite())
-        .fold(0.0f32, f32::max);
+        .fold((f32::INFINITY, f32::NEG_INFINITY), |(lo, hi), d| {
+            (lo.min(d), hi.max(d))
+        });
+    let range = far - near;
     let mut out = image.clone();
     for y in 0..image.height() {
         for x in 0..image.width() {
             let p = image.pixel(x, y);
             let v = match aov {
-                Aov::Depth if p[0].is_finite() && far > 0.0 => {
-                    let g = 1.0 - 0.8 * p[0] / far;
+                Aov::Depth if p[0].is_finite() => {
+                    let g = if range > 0.0 {
+                        1.0 - 0.8 * (p[0] - near) / range
+                    } else {
+                        1.0
+                    };
                     [g, g, g, 1.0]
                 }
                 Aov::Depth => [0.0, 0.0, 0.0, 1.0],
@@ -101,6 +115,7 @@ impl Default for RenderSettings {
             threads: 0,
             tile_size: 16,
             aov: None,
+            transparent_background: false,
         }
     }
 }
@@ -284,6 +299,22 @@ fn render_tile(
     let mut sample_pixel = |tracer: &mut Tracer, px: u32, py: u32, sampling: &Sampling| -> Rgba {
         let index = py as u64 * s.width as u64 + px as u64;
         sampling.offsets(index, &mut offsets);
+        if s.transparent_background {
+            // Straight alpha: the colour of what was hit, weighted by its alpha.
+            let (mut color, mut alpha) = (crate::math::Vec3::ZERO, 0.0);
+            for &(ox, oy) in &offsets {
+                let ray = rays.ray(px as Real + ox, py as Real + oy);
+                if let Some(c) = tracer.trace_primary_hit(&ray).map(clamp01) {
+                    color += c.truncate() * c.w;
+                    alpha += c.w;
+                }
+            }
+            return if alpha > 0.0 {
+                (color / alpha).extend(alpha / offsets.len() as Real)
+            } else {
+                scene.parts().background.truncate().extend(0.0)
+            };
+        }
         let mut sum = Rgba::ZERO;
         for &(ox, oy) in &offsets {
             let ray = rays.ray(px as Real + ox, py as Real + oy);
@@ -349,5 +380,102 @@ fn render_tile(
         height: th,
         pixels,
         rays: tracer.counts,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn depth_display_spans_the_visible_range() {
+        // Hits between 100 and 110 would all be a dull 0.2-0.27 grey if scaled from 0.
+        let mut depth = Image::new(4, 1, [0.0; 4]);
+        for (x, d) in [100.0, 105.0, 110.0, f32::INFINITY].into_iter().enumerate() {
+            depth.set_pixel(x as u32, 0, [d, d, d, 1.0]);
+        }
+        let shown = display_aov(&depth, Aov::Depth);
+        let grey: Vec<f32> = (0..4).map(|x| shown.pixel(x, 0)[0]).collect();
+        for (g, want) in grey.iter().zip([1.0, 0.6, 0.2, 0.0]) {
+            assert!((g - want).abs() < 1e-6, "{grey:?}");
+        }
+    }
+
+    fn sphere_scene(material: crate::material::Material, lighting: bool) -> Scene {
+        use crate::math::{Transform, Vec3};
+        use crate::scene::SceneParts;
+        use crate::shape::{Shape, Sphere};
+        let mut parts = SceneParts::default();
+        let m = parts.add_material(material);
+        let sphere = Sphere::new(&Transform::IDENTITY, Vec3::new(0.0, 0.0, -4.0), 1.0).unwrap();
+        parts.add_shape(Shape::Sphere(sphere), m);
+        parts.background = Rgba::new(0.0, 0.0, 1.0, 1.0);
+        parts.lighting = lighting;
+        Scene::new(parts)
+    }
+
+    #[test]
+    fn a_transparent_background_gives_coverage_alpha_and_straight_colour() {
+        let material = crate::material::Material {
+            diffuse: Rgba::new(1.0, 0.5, 0.0, 1.0),
+            ..Default::default()
+        };
+        let scene = sphere_scene(material, false);
+        let settings = RenderSettings {
+            width: 32,
+            height: 32,
+            sampling: Sampling::Grid { n: 4 },
+            transparent_background: true,
+            ..RenderSettings::default()
+        };
+        let img = render(&scene, &settings).unwrap().image;
+        assert_eq!(img.pixel(0, 0), [0.0, 0.0, 1.0, 0.0], "background: alpha 0");
+        assert_eq!(img.pixel(16, 16), [1.0, 0.5, 0.0, 1.0], "inside: opaque");
+        // Along the silhouette: partial coverage, and the colour is the sphere's alone (the
+        // blue background does not bleed in).
+        let edges: Vec<[f32; 4]> = img
+            .pixels()
+            .iter()
+            .copied()
+            .filter(|p| p[3] > 0.0 && p[3] < 1.0)
+            .collect();
+        assert!(edges.len() > 20, "{} edge pixels", edges.len());
+        for p in &edges {
+            assert!((p[0] - 1.0).abs() < 1e-6 && (p[1] - 0.5).abs() < 1e-6 && p[2] < 1e-6);
+        }
+        // Off, the same pixels mix the background in and are opaque (the clear alpha is 1).
+        let plain = render(
+            &scene,
+            &RenderSettings {
+                transparent_background: false,
+                ..settings
+            },
+        )
+        .unwrap()
+        .image;
+        assert_eq!(plain.pixel(0, 0), [0.0, 0.0, 1.0, 1.0]);
+        assert!(plain.pixels().iter().any(|p| p[2] > 0.0 && p[0] > 0.0));
+    }
+
+    #[test]
+    fn a_reflected_background_keeps_the_surface_alpha() {
+        let mirror = crate::material::Material {
+            ambient: Rgba::new(0.0, 0.0, 0.0, 1.0),
+            diffuse: Rgba::new(0.0, 0.0, 0.0, 1.0),
+            specular: Rgba::new(0.0, 0.0, 0.0, 1.0),
+            reflectivity: 1.0,
+            ..Default::default()
+        };
+        let scene = sphere_scene(mirror, true);
+        let settings = RenderSettings {
+            width: 16,
+            height: 16,
+            transparent_background: true,
+            ..RenderSettings::default()
+        };
+        let img = render(&scene, &settings).unwrap().image;
+        let centre = img.pixel(8, 8);
+        assert_eq!(centre[3], 1.0, "{centre:?}");
+        assert!(centre[2] > 0.99 && centre[0] < 1e-6, "the blue background reflected");
     }
 }

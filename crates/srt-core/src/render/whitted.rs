@@ -72,6 +72,14 @@ impl<'a> Tracer<'a> {
         self.trace(ray, 1, 1.0)
     }
 
+    /// [`Tracer::trace_primary`], or `None` when the camera ray hits nothing (for a
+    /// transparent background).
+    pub fn trace_primary_hit(&mut self, ray: &Ray) -> Option<Rgba> {
+        self.counts.primary += 1;
+        let (id, t) = self.scene.intersect(ray, 0.0, Real::INFINITY)?;
+        Some(self.shade(ray, id, t, 1, 1.0))
+    }
+
     fn trace(&mut self, ray: &Ray, depth: u32, weight: Real) -> Rgba {
         match self.scene.intersect(ray, 0.0, Real::INFINITY) {
             None => self.scene.parts().background,

@@ -777,7 +777,8 @@ impl Context {
             parts.ambient = self.scene_ambient;
             parts.lighting = self.lighting;
             parts.textures = self.textures.clone();
-            let scene = Arc::new(Scene::new(parts));
+            // The builder keeps the parts consistent; a refusal would be a bug here.
+            let scene = Arc::new(Scene::new(parts).map_err(|_| ApiError::InvalidOperation)?);
             self.scene = Some(scene.clone());
             Ok(scene)
         });

@@ -66,7 +66,7 @@ fn scene_of(shapes: Vec<Shape>) -> Scene {
             near: 0.1,
         },
     };
-    Scene::new(parts)
+    Scene::new(parts).expect("consistent parts")
 }
 
 /// Random closest-hit rays from inside the cloud, 10,000 per iteration.

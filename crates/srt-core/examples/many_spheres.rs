@@ -49,7 +49,7 @@ fn main() {
     };
     let made = start.elapsed();
     let t = Instant::now();
-    let scene = Scene::new(parts);
+    let scene = Scene::new(parts).expect("consistent parts");
     let built = t.elapsed();
     let out = render(
         &scene,

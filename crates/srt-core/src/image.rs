@@ -360,8 +360,14 @@ mod tests {
 
     #[test]
     fn formats_are_known_by_extension() {
-        assert_eq!(ImageFormat::from_path("a/B.EXR".as_ref()), Some(ImageFormat::Exr));
-        assert_eq!(ImageFormat::from_path("x.hdr".as_ref()), Some(ImageFormat::Hdr));
+        assert_eq!(
+            ImageFormat::from_path("a/B.EXR".as_ref()),
+            Some(ImageFormat::Exr)
+        );
+        assert_eq!(
+            ImageFormat::from_path("x.hdr".as_ref()),
+            Some(ImageFormat::Hdr)
+        );
         assert_eq!(ImageFormat::from_path("x.jpg".as_ref()), None);
         assert_eq!(ImageFormat::from_path("x".as_ref()), None);
         assert!(ImageFormat::Exr.is_float() && !ImageFormat::Png.is_float());
@@ -387,7 +393,10 @@ mod tests {
         img.save(&hdr, PngOptions::default()).unwrap();
         let back = image::open(&hdr).unwrap().into_rgb32f();
         let p = back.get_pixel(0, 0).0;
-        assert!((p[0] - 2.0).abs() < 0.02 && (p[1] - 0.5).abs() < 0.01, "{p:?}");
+        assert!(
+            (p[0] - 2.0).abs() < 0.02 && (p[1] - 0.5).abs() < 0.01,
+            "{p:?}"
+        );
         // One-channel PFM: header Pf, bottom row first.
         let pfm = dir.join("d.pfm");
         img.write_pfm_channel(&pfm, 0).unwrap();
@@ -400,7 +409,9 @@ mod tests {
             f32::from_le_bytes(bytes[at..at + 4].try_into().unwrap())
         };
         assert_eq!((value(3), value(2)), (2.0, 0.8), "row 0 comes last");
-        assert!(img.save(&dir.join("a.tiff"), PngOptions::default()).is_err());
+        assert!(img
+            .save(&dir.join("a.tiff"), PngOptions::default())
+            .is_err());
         fs::remove_dir_all(&dir).unwrap();
     }
 }

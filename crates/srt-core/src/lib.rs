@@ -14,7 +14,7 @@
 //! let m = parts.add_material(Material::default());
 //! let sphere = Sphere::new(&Transform::IDENTITY, Vec3::new(0.0, 0.0, -5.0), 1.0).unwrap();
 //! parts.add_shape(Shape::Sphere(sphere), m);
-//! let out = render(&Scene::new(parts), &RenderSettings { width: 32, height: 24, ..Default::default() }).unwrap();
+//! let out = render(&Scene::new(parts).unwrap(), &RenderSettings { width: 32, height: 24, ..Default::default() }).unwrap();
 //! let centre = out.image.pixel(16, 12);
 //! assert!(centre[0] > 0.5); // lit by GL's default light 0
 //! ```

@@ -9,7 +9,7 @@
 //! let mut parts = SceneParts::default();
 //! let m = parts.add_material(Material::default());
 //! parts.add_shape(Shape::Sphere(Sphere::new(&Transform::IDENTITY, Vec3::ZERO, 1.0).unwrap()), m);
-//! let scene = Scene::new(parts);
+//! let scene = Scene::new(parts).unwrap();
 //! let ray = Ray::new(Vec3::new(0.0, 0.0, 3.0), Vec3::new(0.0, 0.0, -1.0));
 //! assert_eq!(scene.intersect(&ray, 0.0, Real::INFINITY), Some((0, 2.0)));
 //! ```
@@ -78,6 +78,45 @@ impl SceneParts {
     }
 }
 
+/// Why [`Scene::new`] refused its parts.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum SceneError {
+    /// `shape_materials` does not have one entry per shape.
+    MaterialCount {
+        /// The number of shapes.
+        shapes: usize,
+        /// The number of material indices.
+        materials: usize,
+    },
+    /// A shape refers to a material that is not in `materials`.
+    UnknownMaterial {
+        /// The shape's id.
+        shape: usize,
+        /// The material index it names.
+        material: u32,
+    },
+    /// More shapes than a `u32` id can name.
+    TooManyShapes(usize),
+}
+
+impl std::fmt::Display for SceneError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SceneError::MaterialCount { shapes, materials } => write!(
+                f,
+                "{shapes} shapes but {materials} material indices (one per shape is needed)"
+            ),
+            SceneError::UnknownMaterial { shape, material } => write!(
+                f,
+                "shape {shape} names material {material}, which does not exist"
+            ),
+            SceneError::TooManyShapes(n) => write!(f, "{n} shapes are more than a u32 can name"),
+        }
+    }
+}
+
+impl std::error::Error for SceneError {}
+
 /// A frozen scene, ready to render from any number of threads.
 #[derive(Debug)]
 pub struct Scene {
@@ -86,16 +125,28 @@ pub struct Scene {
 }
 
 impl Scene {
-    /// Freezes the parts and builds the BVH.
-    pub fn new(parts: SceneParts) -> Self {
-        debug_assert_eq!(parts.shapes.len(), parts.shape_materials.len());
-        debug_assert!(parts
+    /// Freezes the parts and builds the BVH. The parts are checked first (in release builds
+    /// too), so a scene that exists can always be rendered: one material index per shape, each
+    /// naming a material.
+    pub fn new(parts: SceneParts) -> Result<Self, SceneError> {
+        let (shapes, materials) = (parts.shapes.len(), parts.shape_materials.len());
+        if shapes != materials {
+            return Err(SceneError::MaterialCount { shapes, materials });
+        }
+        if u32::try_from(shapes).is_err() {
+            return Err(SceneError::TooManyShapes(shapes));
+        }
+        if let Some((shape, &material)) = parts
             .shape_materials
             .iter()
-            .all(|&m| (m as usize) < parts.materials.len()));
+            .enumerate()
+            .find(|(_, &m)| m as usize >= parts.materials.len())
+        {
+            return Err(SceneError::UnknownMaterial { shape, material });
+        }
         let bounds: Vec<Aabb> = parts.shapes.iter().map(Shape::bounds).collect();
         let bvh = Bvh::build(&bounds);
-        Self { parts, bvh }
+        Ok(Self { parts, bvh })
     }
 
     /// The parts the scene was made of.
@@ -212,5 +263,44 @@ impl Scene {
         } else {
             Visit::Continue
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{Transform, Vec3};
+    use crate::shape::Sphere;
+
+    fn sphere() -> Shape {
+        Shape::Sphere(Sphere::new(&Transform::IDENTITY, Vec3::ZERO, 1.0).unwrap())
+    }
+
+    #[test]
+    fn mismatched_parts_are_refused_not_rendered() {
+        let mut parts = SceneParts::default();
+        let m = parts.add_material(Material::default());
+        parts.add_shape(sphere(), m);
+        assert!(Scene::new(parts.clone()).is_ok());
+        let mut missing = parts.clone();
+        missing.shapes.push(sphere());
+        assert_eq!(
+            Scene::new(missing).unwrap_err(),
+            SceneError::MaterialCount {
+                shapes: 2,
+                materials: 1
+            }
+        );
+        let mut dangling = parts;
+        dangling.shape_materials[0] = 7;
+        let err = Scene::new(dangling).unwrap_err();
+        assert_eq!(
+            err,
+            SceneError::UnknownMaterial {
+                shape: 0,
+                material: 7
+            }
+        );
+        assert!(err.to_string().contains("material 7"));
     }
 }

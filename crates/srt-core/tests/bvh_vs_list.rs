@@ -1,5 +1,6 @@
 //! The BVH agrees with the plain list on closest hits and shadow queries, for random rays in
-//! random scenes of every shape kind.
+//! random scenes of every shape kind, including coincident shapes (copies) and touching ones
+//! (cubes sharing faces), where the closest hit is a tie that must go to the lowest id.
 
 use proptest::prelude::*;
 use srt_core::material::Material;
@@ -88,7 +89,7 @@ fn scene(shapes: Vec<Option<Shape>>, transmissions: Vec<Real>) -> Scene {
         });
         parts.add_shape(s, m);
     }
-    Scene::new(parts)
+    Scene::new(parts).unwrap()
 }
 
 proptest! {
@@ -113,6 +114,49 @@ proptest! {
             prop_assert!((sa - sb).abs() <= 1e-5 * sb.max(1.0), "transmittance {} vs {}", sa, sb);
             let occluded = scene.intersect_reference(&ray, 0.0, t_max).is_some();
             prop_assert_eq!(scene.occluded(&ray, 0.0, t_max), occluded);
+        }
+    }
+}
+
+fn unit_cube(centre: Vec3) -> Shape {
+    let b = OrientedBox::new(
+        &Transform::IDENTITY,
+        centre,
+        Vec3::splat(0.5),
+        Mat4::IDENTITY,
+    );
+    Shape::Box(Box::new(b.expect("a unit cube is valid")))
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+
+    #[test]
+    fn ties_on_coincident_and_touching_shapes_go_to_the_lowest_id(
+        shapes in prop::collection::vec(shape(), 0..30),
+        copies in prop::collection::vec((0..64usize, 1..4usize), 1..40),
+        rays in prop::collection::vec((small(), v3()), 64),
+    ) {
+        // A 3x3x3 block of unit cubes sharing faces, random shapes, then copies of some of
+        // them (later in the list, so with higher ids) spread through the BVH's leaves.
+        let mut all: Vec<Shape> = Vec::new();
+        for (x, y, z) in (0..27).map(|k| (k % 3, k / 3 % 3, k / 9)) {
+            all.push(unit_cube(Vec3::new(x as Real - 1.0, y as Real - 1.0, z as Real - 1.0)));
+        }
+        all.extend(shapes.into_iter().flatten());
+        for (i, k) in copies {
+            let s = all[i % all.len()].clone();
+            all.extend(std::iter::repeat_n(s, k));
+        }
+        let n = all.len();
+        let scene = scene(all.into_iter().map(Some).collect(), vec![0.0; n]);
+        for (o, target) in rays {
+            let dir = target - o;
+            if dir.length() < 1e-3 { continue; }
+            let ray = Ray::new(o, dir.normalize());
+            let a = scene.intersect(&ray, 0.0, Real::INFINITY);
+            let b = scene.intersect_reference(&ray, 0.0, Real::INFINITY);
+            prop_assert_eq!(a, b, "closest hit differs for {:?}", ray);
         }
     }
 }

@@ -121,7 +121,14 @@ impl Bvh {
             if n.count > 0 {
                 let first = n.first as usize;
                 for &i in &self.indices[first..first + n.count as usize] {
-                    if let Some(t) = hit(i, limit) {
+                    // Once there is a hit, ask for hits at `limit` too (the shapes' interval
+                    // is open), so that a tie goes to the lower id, as in the list.
+                    let reach = if best.is_some() {
+                        limit.next_up()
+                    } else {
+                        limit
+                    };
+                    if let Some(t) = hit(i, reach) {
                         if t < limit || (t == limit && best.is_some_and(|b| i < b.0)) {
                             limit = t;
                             best = Some((i, t));

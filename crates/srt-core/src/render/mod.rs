@@ -5,7 +5,7 @@
 //! ```
 //! use srt_core::render::{render, RenderSettings};
 //! use srt_core::scene::{Scene, SceneParts};
-//! let scene = Scene::new(SceneParts::default());
+//! let scene = Scene::new(SceneParts::default()).unwrap();
 //! let out = render(&scene, &RenderSettings { width: 8, height: 4, ..RenderSettings::default() }).unwrap();
 //! assert_eq!(out.image.width(), 8);
 //! ```
@@ -411,7 +411,7 @@ mod tests {
         parts.add_shape(Shape::Sphere(sphere), m);
         parts.background = Rgba::new(0.0, 0.0, 1.0, 1.0);
         parts.lighting = lighting;
-        Scene::new(parts)
+        Scene::new(parts).unwrap()
     }
 
     #[test]
@@ -476,6 +476,9 @@ mod tests {
         let img = render(&scene, &settings).unwrap().image;
         let centre = img.pixel(8, 8);
         assert_eq!(centre[3], 1.0, "{centre:?}");
-        assert!(centre[2] > 0.99 && centre[0] < 1e-6, "the blue background reflected");
+        assert!(
+            centre[2] > 0.99 && centre[0] < 1e-6,
+            "the blue background reflected"
+        );
     }
 }

@@ -1,25 +1,34 @@
 //! `srt`: renders SRT's demo scene (no arguments) or a scene file (`srt render SCENE`).
 //!
-//! Exit codes: 0 once the image is written; 2 for usage errors; 3 for a scene file that
-//! cannot be read or parsed; 4 when rendering or writing the image fails.
+//! Exit codes: 0 once the image is written; 2 for usage errors (checked before anything is
+//! rendered, the output file included); 3 for a scene file that cannot be read or parsed; 4
+//! when rendering or writing the image fails.
+//!
+//! The steps: options → output decided and checked ([`output`]) → scene built (the view
+//! options applied by [`view`]) → render → write, then `--stats` ([`stats`]).
 
-use clap::{Args, Parser, Subcommand};
+mod output;
+mod stats;
+mod view;
+
+use clap::{ArgAction, Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use srt::window::Window;
 use srt_api::{Context, SuperSamplingMode};
-use srt_core::image::PngOptions;
-use srt_core::math::Real;
+use srt_core::image::{ImageFormat, PngOptions};
+use srt_core::math::{Real, Vec3, Vec4};
 use srt_core::render::{display_aov, Aov, RenderOutput, Tile};
 use std::io::IsTerminal;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 use std::sync::atomic::{AtomicUsize, Ordering};
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
+const EXIT_USAGE: u8 = 2;
 const EXIT_SCENE: u8 = 3;
 const EXIT_RENDER: u8 = 4;
 
-/// SRT, the Simple Ray Tracer. With no command, renders the built-in demo to srt.png.
+/// SRT, the Simple Ray Tracer. With no command, renders the built-in demo to ./srt.png.
 #[derive(Parser, Debug)]
 #[command(version, about, args_conflicts_with_subcommands = true)]
 struct Cli {
@@ -42,17 +51,19 @@ enum Command {
 
 #[derive(Args, Debug, Clone)]
 struct Output {
-    /// Output image (.png, .ppm or .pfm); default: srt.png, or the scene's name with .png.
+    /// Output image: .png, .ppm, .pfm, .exr or .hdr (default: srt.png for the demo, the
+    /// scene's name with .png for a file, in the current directory). Checked before rendering;
+    /// an input of the render (an OBJ's texture, say) is never overwritten.
     #[arg(short, long)]
     output: Option<PathBuf>,
-    /// Image size, WIDTHxHEIGHT (default: the scene's, or 800x600).
+    /// Image size, WIDTHxHEIGHT (default: the scene's, or 800x600); the aspect ratio follows it.
     #[arg(long, value_parser = parse_size)]
     size: Option<(u32, u32)>,
     /// Worker threads (default: all cores).
     #[arg(long, default_value_t = 0)]
     threads: usize,
-    /// N×N super sampling (1 turns it off).
-    #[arg(long)]
+    /// N×N super sampling, 1 to 16 (1 turns it off).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=16))]
     ss: Option<u32>,
     /// Jitter the super samples (with --seed).
     #[arg(long)]
@@ -66,29 +77,46 @@ struct Output {
     /// Seed of the jitter.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// Encode sRGB on output instead of writing the values as they are.
+    /// Encode PNG with the sRGB transfer curve (and mark it sRGB) instead of writing the
+    /// linear values as they are, which is what OpenGL and the original SRT show. PNG only.
     #[arg(long)]
     srgb: bool,
-    /// Write RGBA (the clear colour's alpha where nothing is hit).
+    /// Transparent background: write RGBA (PNG, EXR) with alpha 0 where the camera sees no
+    /// shape and the fraction of super samples that hit at edges; a surface keeps its
+    /// material's alpha, reflections of the background included. PNG colours are straight
+    /// (not premultiplied, as PNG defines); EXR colours are premultiplied (as OpenEXR defines).
     #[arg(long)]
     alpha: bool,
-    /// Write a debug channel instead of the colour: depth, normal or id (raw values in a .pfm,
-    /// display colours in a .png).
+    /// Write a debug channel instead of the colour: depth, normal or id (raw values in .pfm,
+    /// .exr or .hdr, depth as a one-channel Pf in .pfm; display colours in .png, depth
+    /// grey from the nearest hit, white, to the farthest).
     #[arg(long, value_parser = ["depth", "normal", "id"])]
     aov: Option<String>,
     /// Show the image in a window as it renders (Esc or the close button ends).
     #[arg(long)]
     window: bool,
-    /// OBJ camera position, X,Y,Z (default: framing the bounds from the front).
+    /// Camera position X,Y,Z, replacing the file's (OBJ default: framing the mesh from the
+    /// front). A view straight along the up direction gets another up vector.
     #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
     eye: Option<[f64; 3]>,
-    /// OBJ camera target, X,Y,Z (default: the centre of the bounds).
+    /// Camera target X,Y,Z, replacing the file's (OBJ default: the centre of the bounds).
     #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
     target: Option<[f64; 3]>,
-    /// OBJ vertical field of view in degrees.
-    #[arg(long, default_value_t = 45.0, value_parser = parse_fov)]
-    fov: f64,
-    /// No progress and no statistics.
+    /// Vertical field of view in degrees, replacing the file's (OBJ default: 45).
+    #[arg(long, value_parser = parse_fov)]
+    fov: Option<f64>,
+    /// OBJ: a white point light at X,Y,Z instead of the default light (repeatable).
+    #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true, action = ArgAction::Append)]
+    light: Vec<[f64; 3]>,
+    /// OBJ: smooth normals for faces without them, across edges whose faces meet at less
+    /// than ANGLE degrees (default 60; write --smooth=ANGLE before the scene name).
+    #[arg(long, num_args = 0..=1, default_missing_value = "60", value_parser = parse_angle)]
+    smooth: Option<f64>,
+    /// Print counts after the render: shapes by kind, lights, BVH nodes and depth, rays by
+    /// kind, shape tests per camera ray (even with --quiet).
+    #[arg(long)]
+    stats: bool,
+    /// No progress and no timing line.
     #[arg(short, long)]
     quiet: bool,
 }
@@ -109,15 +137,19 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
     Ok((w, h))
 }
 
-/// Builds the scene into the context; returns the time spent building the BVH.
-type SceneBuilder = Box<dyn FnOnce(&mut Context) -> Result<std::time::Duration, String>>;
-
 fn parse_fov(s: &str) -> Result<f64, String> {
     match s.parse::<f64>() {
         Ok(v) if v > 0.0 && v < 180.0 => Ok(v),
         _ => Err(format!(
             "'{s}' is not a field of view between 0 and 180 degrees"
         )),
+    }
+}
+
+fn parse_angle(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if (0.0..=180.0).contains(&v) => Ok(v),
+        _ => Err(format!("'{s}' is not an angle from 0 to 180 degrees")),
     }
 }
 
@@ -138,81 +170,83 @@ fn fail(code: u8, msg: impl std::fmt::Display) -> ExitCode {
     ExitCode::from(code)
 }
 
+fn vec3(v: [f64; 3]) -> Vec3 {
+    Vec3::new(v[0] as Real, v[1] as Real, v[2] as Real)
+}
+
+/// Why the scene could not be built: the command line's fault (exit 2) or the file's (3).
+enum BuildError {
+    Usage(String),
+    Scene(String),
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
-    let mut ctx = Context::default();
-    let parse_start = Instant::now();
-    let (out, opts, build_scene): (PathBuf, Output, SceneBuilder) = match cli.command {
-        None => {
-            let out = cli
-                .output
-                .output
-                .clone()
-                .unwrap_or_else(|| PathBuf::from("srt.png"));
-            (
-                out,
-                cli.output,
-                // The demo is built by API calls, not parsed: all of its time is "build".
-                Box::new(|ctx: &mut Context| {
-                    let start = Instant::now();
-                    srt_api::demo::original_demo(ctx)
-                        .map(|_| start.elapsed())
-                        .map_err(|e| e.to_string())
-                }),
-            )
+    let (scene, opts) = match cli.command {
+        None => (None, cli.output),
+        Some(Command::Render { scene, output }) => (Some(scene), output),
+    };
+    // 1. Options that cannot work, and the output, before anything is read or rendered.
+    if let Err(e) = check_options(&opts, scene.is_some()) {
+        return fail(EXIT_USAGE, e);
+    }
+    let (out, format) = match output::decide(opts.output.as_deref(), scene.as_deref()) {
+        Ok(o) => o,
+        Err(e) => return fail(EXIT_USAGE, e),
+    };
+    if let Err(e) = check_format(&opts, format) {
+        return fail(EXIT_USAGE, e);
+    }
+    let text = match &scene {
+        Some(path) => match std::fs::read_to_string(path) {
+            Ok(t) => Some(t),
+            Err(e) => return fail(EXIT_SCENE, format!("cannot read {}: {e}", path.display())),
+        },
+        None => None,
+    };
+    if let (Some(path), Some(text)) = (&scene, &text) {
+        if let Err(e) = output::check_not_an_input(&out, &output::inputs(path, text)) {
+            return fail(EXIT_USAGE, e);
         }
-        Some(Command::Render { scene, output }) => {
-            let out = output
-                .output
-                .clone()
-                .unwrap_or_else(|| scene.with_extension("png"));
-            let size = output.size;
-            let vec3 =
-                |v: [f64; 3]| srt_core::math::Vec3::new(v[0] as Real, v[1] as Real, v[2] as Real);
-            let obj = srt_io::ObjOptions {
-                size: size.unwrap_or((800, 600)),
-                eye: output.eye.map(vec3),
-                target: output.target.map(vec3),
-                fov: output.fov as Real,
-            };
-            (
-                out,
-                output,
-                Box::new(move |ctx: &mut Context| {
-                    let text = std::fs::read_to_string(&scene)
-                        .map_err(|e| format!("cannot read {}: {e}", scene.display()))?;
-                    let name = scene.display().to_string();
-                    match srt_io::detect_format(&text) {
-                        Some(srt_io::Format::Nff) => {
-                            let loaded =
-                                srt_io::load_nff(&name, &text, srt_io::NffOptions { size }, ctx);
-                            finish_load(ctx, loaded)
-                        }
-                        Some(srt_io::Format::Obj) => {
-                            let loaded = srt_io::load_obj(&scene, &text, obj, ctx);
-                            finish_load(ctx, loaded)
-                        }
-                        None => Err(format!(
-                            "{name}: not a scene file SRT knows (NFF or Wavefront OBJ)"
-                        )),
-                    }
-                }),
-            )
+    }
+    // 2. The context: settings that the scene's aspect ratio and lens depend on come first.
+    let mut ctx = Context::default();
+    let setup = ctx
+        .threads(opts.threads)
+        .map_err(|e| format!("--threads: {e}"))
+        .and_then(|_| match opts.size {
+            Some((w, h)) => ctx.set_size(w, h).map_err(|e| format!("--size: {e}")),
+            None => Ok(()),
+        })
+        .and_then(|_| {
+            ctx.transparent_background(opts.alpha)
+                .map_err(|e| e.to_string())
+        });
+    if let Err(e) = setup {
+        return fail(EXIT_USAGE, e);
+    }
+    // 3. The scene.
+    let parse_start = Instant::now();
+    let built = match (&scene, &text) {
+        (Some(path), Some(text)) => build_file(&mut ctx, path, text, &opts),
+        _ => {
+            // The demo is built by API calls, not parsed: all of its time is "build".
+            let start = Instant::now();
+            srt_api::demo::original_demo(&mut ctx)
+                .map(|_| start.elapsed())
+                .map_err(|e| BuildError::Scene(e.to_string()))
         }
     };
-    // Settings from the command line, before the scene so that the demo's own choices
-    // (super sampling) can be overridden after.
-    if let Err(e) = ctx.threads(opts.threads) {
-        return fail(2, format!("--threads: {e}"));
-    }
-    let built = match build_scene(&mut ctx) {
+    let built = match built {
         Ok(d) => d,
-        Err(e) => return fail(EXIT_SCENE, e),
+        Err(BuildError::Usage(e)) => return fail(EXIT_USAGE, e),
+        Err(BuildError::Scene(e)) => return fail(EXIT_SCENE, e),
     };
     let parse = parse_start.elapsed().saturating_sub(built);
     if let Err(e) = apply_options(&mut ctx, &opts) {
-        return fail(2, e);
+        return fail(EXIT_USAGE, e);
     }
+    // 4. Render.
     let (w, h) = ctx.size();
     let mut window = opts
         .window
@@ -224,18 +258,8 @@ fn main() -> ExitCode {
         Ok(r) => r,
         Err(e) => return fail(EXIT_RENDER, format!("rendering failed: {e}")),
     };
-    let options = PngOptions {
-        alpha: opts.alpha,
-        srgb: opts.srgb,
-    };
-    let raw = out
-        .extension()
-        .is_some_and(|e| e.eq_ignore_ascii_case("pfm"));
-    let image = match ctx.render_settings().aov {
-        Some(aov) if !raw => display_aov(&rendered.image, aov),
-        _ => rendered.image.clone(),
-    };
-    if let Err(e) = image.save(&out, options) {
+    // 5. Write.
+    if let Err(e) = write(&rendered, ctx.render_settings().aov, &out, format, &opts) {
         return fail(EXIT_RENDER, format!("cannot write {}: {e}", out.display()));
     }
     if !opts.quiet {
@@ -249,44 +273,175 @@ fn main() -> ExitCode {
             rays as f64 / secs.max(1e-9) / 1e6
         );
     }
+    if opts.stats {
+        if let Some(scene) = ctx.scene() {
+            eprintln!("{}", stats::gather(scene, rendered.rays, w, h));
+        }
+    }
     if let Some(win) = window.as_mut() {
         win.wait_close();
     }
     ExitCode::SUCCESS
 }
 
-/// Prints a loader's warnings and ends the scene; returns the time the BVH build took.
-fn finish_load(
+/// Options that make no sense together or for this kind of scene (never silently ignored).
+fn check_options(o: &Output, file: bool) -> Result<(), String> {
+    if !file {
+        let given = [
+            ("--eye", o.eye.is_some()),
+            ("--target", o.target.is_some()),
+            ("--fov", o.fov.is_some()),
+            ("--light", !o.light.is_empty()),
+            ("--smooth", o.smooth.is_some()),
+        ];
+        if let Some((name, _)) = given.iter().find(|(_, on)| *on) {
+            return Err(format!(
+                "{name} applies to scene files (srt render FILE); the demo's camera and lights are fixed"
+            ));
+        }
+    }
+    if let (Some(e), Some(t)) = (o.eye, o.target) {
+        if e == t {
+            return Err(format!(
+                "--eye and --target are the same point ({},{},{})",
+                e[0], e[1], e[2]
+            ));
+        }
+    }
+    if o.jitter && o.adaptive.is_some() {
+        return Err("--jitter and --adaptive cannot be used together".into());
+    }
+    Ok(())
+}
+
+/// Options the chosen file format cannot honour.
+fn check_format(o: &Output, format: ImageFormat) -> Result<(), String> {
+    if o.alpha && !matches!(format, ImageFormat::Png | ImageFormat::Exr) {
+        return Err(format!(
+            "--alpha needs .png or .exr ({format:?} has no alpha channel)"
+        ));
+    }
+    if o.srgb && format != ImageFormat::Png {
+        return Err(format!(
+            "--srgb applies to .png only ({format:?} holds linear values)"
+        ));
+    }
+    Ok(())
+}
+
+/// Loads a scene file through the view overrides; returns the time the BVH build took.
+fn build_file(
     ctx: &mut Context,
-    loaded: Result<srt_io::LoadReport, srt_io::LoadError>,
-) -> Result<std::time::Duration, String> {
-    let report = loaded.map_err(|e| e.to_string())?;
+    path: &Path,
+    text: &str,
+    o: &Output,
+) -> Result<Duration, BuildError> {
+    let name = path.display().to_string();
+    let view = view::ViewOverrides {
+        size: o.size,
+        eye: o.eye.map(vec3),
+        target: o.target.map(vec3),
+        fov: o.fov.map(|f| f as Real),
+    };
+    let mut sink = view::Overriding::new(ctx, view);
+    let loaded = match srt_io::detect_format(text) {
+        Some(srt_io::Format::Nff) => {
+            if !o.light.is_empty() || o.smooth.is_some() {
+                return Err(BuildError::Usage(format!(
+                    "--light and --smooth are for OBJ files; {name} is NFF, which has its own lights ('l') and normals ('pp')"
+                )));
+            }
+            srt_io::load_nff(&name, text, srt_io::NffOptions { size: o.size }, &mut sink)
+        }
+        Some(srt_io::Format::Obj) => {
+            let options = srt_io::ObjOptions {
+                size: o.size.unwrap_or((800, 600)),
+                eye: view.eye,
+                target: view.target,
+                fov: o.fov.unwrap_or(45.0) as Real,
+                smooth_angle: o.smooth.map(|a| a as Real),
+            };
+            srt_io::load_obj(path, text, options, &mut sink)
+        }
+        None => {
+            return Err(BuildError::Scene(format!(
+                "{name}: not a scene file SRT knows (NFF or Wavefront OBJ)"
+            )))
+        }
+    };
+    if let Some(problem) = sink.problem.take() {
+        return Err(BuildError::Usage(problem));
+    }
+    let report = loaded.map_err(|e| BuildError::Scene(e.to_string()))?;
     for w in &report.warnings {
         eprintln!("srt: {w}");
     }
     // Shapes the API refused (degenerate ones) were reported as warnings just above.
     ctx.get_error();
+    if !o.light.is_empty() {
+        add_lights(ctx, &o.light).map_err(BuildError::Usage)?;
+    }
     let bvh = Instant::now();
-    ctx.end_scene().map_err(|e| e.to_string())?;
+    ctx.end_scene()
+        .map_err(|e| BuildError::Scene(e.to_string()))?;
     Ok(bvh.elapsed())
 }
 
-fn apply_options(ctx: &mut Context, o: &Output) -> Result<(), String> {
-    if let Some((w, h)) = o.size {
-        ctx.set_size(w, h).map_err(|e| format!("--size: {e}"))?;
+/// `--light`: white point lights (GL light 0's colours) instead of the OBJ default light.
+fn add_lights(ctx: &mut Context, lights: &[[f64; 3]]) -> Result<(), String> {
+    if lights.len() > srt_api::MAX_LIGHTS {
+        return Err(format!(
+            "--light: {} lights, at most {}",
+            lights.len(),
+            srt_api::MAX_LIGHTS
+        ));
     }
+    let white = srt_core::math::Rgba::ONE;
+    let r = (|| {
+        ctx.enable_light(0, false)?;
+        for (i, p) in lights.iter().enumerate() {
+            ctx.light_index(i)?;
+            ctx.enable_light(i, true)?;
+            ctx.light_diffuse(white)?;
+            ctx.light_specular(white)?;
+            ctx.light_position(Vec4::from((vec3(*p), 1.0)))?;
+        }
+        ctx.light_index(0)
+    })();
+    r.map_err(|e| format!("--light: {e}"))
+}
+
+/// Writes the image in the decided format: debug channels as raw values in float formats
+/// (depth as one channel in PFM) and as display colours otherwise.
+fn write(
+    rendered: &RenderOutput,
+    aov: Option<Aov>,
+    out: &Path,
+    format: ImageFormat,
+    o: &Output,
+) -> std::io::Result<()> {
+    let options = PngOptions {
+        alpha: o.alpha,
+        srgb: o.srgb,
+    };
+    match aov {
+        Some(Aov::Depth) if format == ImageFormat::Pfm => rendered.image.write_pfm_channel(out, 0),
+        Some(aov) if !format.is_float() => display_aov(&rendered.image, aov).save(out, options),
+        _ => rendered.image.save(out, options),
+    }
+}
+
+fn apply_options(ctx: &mut Context, o: &Output) -> Result<(), String> {
     if let Some(d) = o.depth {
         ctx.max_depth(d).map_err(|e| format!("--depth: {e}"))?;
     }
     if let Some(n) = o.ss {
-        ctx.super_sampling(n.max(1))
-            .map_err(|e| format!("--ss: {e}"))?;
+        ctx.super_sampling(n).map_err(|e| format!("--ss: {e}"))?;
         ctx.super_sampling_enabled(n > 1)
             .map_err(|e| e.to_string())?;
     }
     let mode = match (o.jitter, o.adaptive) {
-        (true, Some(_)) => return Err("--jitter and --adaptive cannot be used together".into()),
-        (true, None) => Some(SuperSamplingMode::Jittered { seed: o.seed }),
+        (true, _) => Some(SuperSamplingMode::Jittered { seed: o.seed }),
         (false, Some(t)) => Some(SuperSamplingMode::Adaptive {
             threshold: t as srt_core::math::Real,
         }),
@@ -356,7 +511,6 @@ fn render(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use std::path::Path;
 
     #[test]
     fn sizes_parse_and_bad_ones_are_refused() {
@@ -378,15 +532,18 @@ mod tests {
     }
 
     #[test]
-    fn output_defaults_to_the_scene_name() {
-        let cli =
-            Cli::try_parse_from(["srt", "render", "scenes/balls.nff", "--size", "64x64"]).unwrap();
-        match cli.command {
-            Some(Command::Render { scene, output }) => {
-                assert_eq!(scene.with_extension("png"), Path::new("scenes/balls.png"));
-                assert_eq!(output.size, Some((64, 64)));
-            }
-            other => panic!("{other:?}"),
-        }
+    fn ss_zero_is_refused_and_smooth_takes_an_optional_angle() {
+        assert!(Cli::try_parse_from(["srt", "--ss", "0"]).is_err());
+        assert!(Cli::try_parse_from(["srt", "--ss", "17"]).is_err());
+        let smooth = |args: &[&str]| match Cli::try_parse_from(args).unwrap().command {
+            Some(Command::Render { output, .. }) => output.smooth,
+            None => None,
+        };
+        assert_eq!(smooth(&["srt", "render", "a.obj", "--smooth"]), Some(60.0));
+        assert_eq!(
+            smooth(&["srt", "render", "--smooth=30", "a.obj"]),
+            Some(30.0)
+        );
+        assert_eq!(smooth(&["srt", "render", "a.obj"]), None);
     }
 }

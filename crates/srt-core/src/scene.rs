@@ -193,6 +193,26 @@ impl Scene {
         self.bvh.node_count()
     }
 
+    /// The depth of the BVH's deepest leaf.
+    pub fn bvh_depth(&self) -> usize {
+        self.bvh.depth()
+    }
+
+    /// [`Scene::intersect`] that also counts the shape tests it made (for statistics).
+    pub fn intersect_counting(
+        &self,
+        ray: &Ray,
+        t_min: Real,
+        t_max: Real,
+        tests: &mut u64,
+    ) -> Option<(u32, Real)> {
+        let shapes = &self.parts.shapes;
+        self.bvh.closest(ray, t_min, t_max, |i, limit| {
+            *tests += 1;
+            shapes[i as usize].intersect(ray, t_min, limit)
+        })
+    }
+
     /// Closest hit through the BVH: the shape id and `t` in `(t_min, t_max)`.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
@@ -302,5 +322,30 @@ mod tests {
             }
         );
         assert!(err.to_string().contains("material 7"));
+    }
+
+    #[test]
+    fn statistics_of_the_tree_and_of_a_query() {
+        let mut parts = SceneParts::default();
+        let m = parts.add_material(Material::default());
+        for k in 0..8 {
+            let s = Sphere::new(
+                &Transform::IDENTITY,
+                Vec3::new(3.0 * k as Real, 0.0, 0.0),
+                1.0,
+            );
+            parts.add_shape(Shape::Sphere(s.unwrap()), m);
+        }
+        let scene = Scene::new(parts).unwrap();
+        assert!(scene.bvh_depth() >= 3, "8 leaves need at least 3 levels");
+        assert!(scene.bvh_depth() < scene.bvh_nodes());
+        let mut tests = 0;
+        let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), Vec3::new(0.0, 0.0, -1.0));
+        let hit = scene.intersect_counting(&ray, 0.0, Real::INFINITY, &mut tests);
+        assert_eq!(hit, scene.intersect(&ray, 0.0, Real::INFINITY));
+        assert!(
+            (1..8).contains(&tests),
+            "{tests} tests: the BVH skips far spheres"
+        );
     }
 }

@@ -19,9 +19,14 @@
 //!   alpha (`Tr = 1 - d`, and `d` wins when both appear); illum 3, 4, 5 reflect with the
 //!   luminance of Ks; 6 and 7 also refract with transmission 1 - luminance(Ks), 7 with Fresnel.
 //!   A missing MTL file, material or texture is a warning and a flat colour.
-//! - OBJ has no camera or lights: the default camera frames the bounding sphere from the front
-//!   and a little above (+z, +y), with a white directional light from the upper left behind
-//!   the camera and a scene ambient of 0.2; `eye`, `target` and `fov` override the camera.
+//! - OBJ has no camera or lights: the default camera looks at the centre of the bounds from the
+//!   front and a little above (+z, +y), as close as it can with every vertex inside the view
+//!   and a 5 % margin; the default light is a white point light just above and left of the
+//!   eye, so it follows the camera (into a Cornell box too), with a scene ambient of 0.2;
+//!   `eye`, `target` and `fov` override the camera.
+//! - `smooth_angle`: faces without normals get normals averaged over the faces around each
+//!   vertex that meet theirs at less than that angle (sharp edges stay sharp), instead of
+//!   their smoothing group's.
 
 use crate::error::{FileLoc, LoadError, Warning};
 use crate::nff::LoadReport;
@@ -45,6 +50,9 @@ pub struct ObjOptions {
     pub target: Option<Vec3>,
     /// Vertical field of view in degrees (45 by default).
     pub fov: Real,
+    /// Smooth the normals of faces without `vn` across edges sharper than this many degrees
+    /// (`None`: smoothing groups decide, as the file says).
+    pub smooth_angle: Option<Real>,
 }
 
 impl Default for ObjOptions {
@@ -54,6 +62,7 @@ impl Default for ObjOptions {
             eye: None,
             target: None,
             fov: 45.0,
+            smooth_angle: None,
         }
     }
 }
@@ -561,6 +570,30 @@ pub fn load_obj(
         }
     }
 
+    // With `smooth_angle`: the faces without normals around each vertex, with their normals.
+    let cos_limit = options
+        .smooth_angle
+        .map(|a| a.clamp(0.0, 180.0).to_radians().cos());
+    let mut around: HashMap<usize, Vec<Vec3>> = HashMap::new();
+    if cos_limit.is_some() {
+        for f in faces
+            .iter()
+            .filter(|f| f.corners.iter().any(|c| c.n.is_none()))
+        {
+            let n = face_normal(f);
+            for corner in &f.corners {
+                around.entry(corner.v).or_default().push(n);
+            }
+        }
+    }
+    let by_angle = |own: Vec3, v: usize| -> Vec3 {
+        let (unit, cos_limit) = (own.normalize_or_zero(), cos_limit.unwrap_or(1.0));
+        around[&v]
+            .iter()
+            .filter(|n| n.normalize_or_zero().dot(unit) >= cos_limit - 1e-9)
+            .sum()
+    };
+
     // Lens, camera and light.
     let bounds = srt_core::math::Aabb::from_points(positions.iter().copied());
     let centre = if positions.is_empty() {
@@ -585,20 +618,33 @@ pub fn load_obj(
     sink.set_size(w, h)
         .map_err(|e| LoadError::refused(&file, &format!("image size {w}x{h}"), e))?;
     let aspect = w as Real / h as Real;
-    // Fit the bounding sphere in the narrower of the two fields of view.
-    let half_vertical = options.fov.to_radians() * 0.5;
-    let half_horizontal = (half_vertical.tan() * aspect).atan();
-    let distance = radius / half_vertical.min(half_horizontal).sin() * 1.05;
     let target = options.target.unwrap_or(centre);
-    let eye = options
-        .eye
-        .unwrap_or(centre + Vec3::new(0.0, 0.35, 1.0).normalize() * distance);
-    sink.perspective(
-        options.fov,
-        aspect,
-        (distance - radius).max(radius * 1e-3).min(distance * 0.5) * 0.1,
-    )
-    .map_err(api)?;
+    // Frame the vertices: the nearest distance along the default direction at which every
+    // vertex is inside both fields of view, less a 5 % margin.
+    let back = Vec3::new(0.0, 0.35, 1.0).normalize();
+    let right = (-back).cross(Vec3::Y).normalize();
+    let up = right.cross(-back);
+    let tan_v = (options.fov.to_radians() * 0.5).tan() * 0.95;
+    let tan_h = tan_v * aspect;
+    let (mut distance, mut nearest) = (0.0 as Real, Real::INFINITY);
+    for p in &positions {
+        let q = *p - centre;
+        let z = q.dot(back);
+        let need = (q.dot(right).abs() / tan_h).max(q.dot(up).abs() / tan_v);
+        distance = distance.max(z + need.max(radius * 1e-3));
+    }
+    if positions.is_empty() {
+        distance = radius / tan_v.min(tan_h);
+    }
+    for p in &positions {
+        nearest = nearest.min(distance - (*p - centre).dot(back));
+    }
+    let eye = options.eye.unwrap_or(centre + back * distance);
+    let near = match options.eye {
+        Some(_) => radius * 1e-3,
+        None => (nearest * 0.5).max(radius * 1e-4),
+    };
+    sink.perspective(options.fov, aspect, near).map_err(api)?;
     sink.look_at(eye, target, Vec3::Y).map_err(|e| {
         LoadError::refused(
             &file,
@@ -613,15 +659,20 @@ pub fn load_obj(
     sink.begin_scene().map_err(api)?;
     sink.light_index(0).map_err(api)?;
     sink.enable_light(0, true).map_err(api)?;
-    let to_light = (eye - target).normalize_or_zero() + Vec3::new(-0.5, 0.8, 0.0);
-    sink.light_position(Vec4::from((to_light.normalize_or_zero(), 0.0)))
-        .map_err(api)?;
+    // A headlight: a point light a little above and left of the eye, so that whatever the
+    // camera sees is lit (a directional light is shut out by a box's walls).
+    let view = target - eye;
+    let side = view.cross(Vec3::Y).normalize_or(Vec3::X);
+    let lift = side.cross(view).normalize_or(Vec3::Y);
+    let light = eye + (lift * 0.25 - side * 0.15) * view.length();
+    sink.light_position(Vec4::from((light, 1.0))).map_err(api)?;
     report.lights = 1;
 
     let mut current = usize::MAX;
     let mut texture_ids: HashMap<usize, u32> = HashMap::new();
     let mut skipped = 0usize;
     for f in &faces {
+        let own = face_normal(f);
         if f.material != current {
             current = f.material;
             let mut m = materials[current].1;
@@ -633,9 +684,12 @@ pub fn load_obj(
         }
         let corner_normal = |k: &Corner| -> Option<Vec3> {
             k.n.map(|i| normals[i]).or_else(|| {
-                (f.smoothing != 0)
-                    .then(|| smooth[&(f.smoothing, k.v)])
-                    .filter(|n| *n != Vec3::ZERO)
+                let n = match cos_limit {
+                    Some(_) => by_angle(own, k.v),
+                    None if f.smoothing != 0 => smooth[&(f.smoothing, k.v)],
+                    None => Vec3::ZERO,
+                };
+                (n != Vec3::ZERO).then_some(n)
             })
         };
         let has_normals = f.corners.iter().all(|k| corner_normal(k).is_some());

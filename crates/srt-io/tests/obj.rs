@@ -151,6 +151,7 @@ fn map_kd_textures_the_material_and_modulates_the_diffuse_colour() {
         eye: Some(Vec3::new(0.0, 0.0, 5.0)),
         target: Some(Vec3::ZERO),
         fov: 30.0,
+        ..Default::default()
     };
     srt_io::load_obj(&path, obj, options, &mut ctx).unwrap();
     ctx.lighting_enabled(false).unwrap();

@@ -87,6 +87,23 @@ impl Bvh {
         self.nodes.len()
     }
 
+    /// The depth of the deepest leaf (the root alone is depth 0; for statistics).
+    pub fn depth(&self) -> usize {
+        let mut deepest = 0;
+        let mut stack = vec![(0usize, 0usize)];
+        while let Some((node, depth)) = stack.pop() {
+            let Some(n) = self.nodes.get(node) else {
+                continue;
+            };
+            deepest = deepest.max(depth);
+            if n.count == 0 && !self.indices.is_empty() {
+                stack.push((n.first as usize, depth + 1));
+                stack.push((n.first as usize + 1, depth + 1));
+            }
+        }
+        deepest
+    }
+
     /// The bounds of everything in the tree.
     pub fn bounds(&self) -> Aabb {
         self.nodes.first().map_or(Aabb::EMPTY, |n| n.bounds)

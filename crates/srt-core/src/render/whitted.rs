@@ -28,6 +28,10 @@ pub struct RayCounts {
     pub primary: u64,
     /// Reflected and refracted rays.
     pub secondary: u64,
+    /// Reflected rays (part of `secondary`).
+    pub reflected: u64,
+    /// Refracted rays (part of `secondary`).
+    pub refracted: u64,
     /// Shadow rays.
     pub shadow: u64,
 }
@@ -42,6 +46,8 @@ impl RayCounts {
     pub fn add(&mut self, o: &RayCounts) {
         self.primary += o.primary;
         self.secondary += o.secondary;
+        self.reflected += o.reflected;
+        self.refracted += o.refracted;
         self.shadow += o.shadow;
     }
 }
@@ -144,12 +150,14 @@ impl<'a> Tracer<'a> {
                     dir = reflect(d, n);
                 }
                 self.counts.secondary += 1;
+                self.counts.reflected += 1;
                 let c = self.trace(&Ray::new(p + n * eps, dir), depth + 1, weight * r);
                 color += c.truncate() * r;
             }
             if let Some(dir) = refracted {
                 if tr > 0.0 && weight * tr >= self.cutoff {
                     self.counts.secondary += 1;
+                    self.counts.refracted += 1;
                     let c = self.trace(&Ray::new(p - n * eps, dir), depth + 1, weight * tr);
                     color += c.truncate() * tr;
                 }

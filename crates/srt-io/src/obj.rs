@@ -574,7 +574,17 @@ pub fn load_obj(
     let cos_limit = options
         .smooth_angle
         .map(|a| a.clamp(0.0, 180.0).to_radians().cos());
-    let mut around: HashMap<usize, Vec<Vec3>> = HashMap::new();
+    // Vertices are matched by position, not index, so that patches whose seams repeat a
+    // vertex (the Utah teapot's) are smoothed across.
+    let key = |v: usize| {
+        let p = positions[v];
+        [
+            p.x.to_bits() as u64,
+            p.y.to_bits() as u64,
+            p.z.to_bits() as u64,
+        ]
+    };
+    let mut around: HashMap<[u64; 3], Vec<Vec3>> = HashMap::new();
     if cos_limit.is_some() {
         for f in faces
             .iter()
@@ -582,13 +592,13 @@ pub fn load_obj(
         {
             let n = face_normal(f);
             for corner in &f.corners {
-                around.entry(corner.v).or_default().push(n);
+                around.entry(key(corner.v)).or_default().push(n);
             }
         }
     }
     let by_angle = |own: Vec3, v: usize| -> Vec3 {
         let (unit, cos_limit) = (own.normalize_or_zero(), cos_limit.unwrap_or(1.0));
-        around[&v]
+        around[&key(v)]
             .iter()
             .filter(|n| n.normalize_or_zero().dot(unit) >= cos_limit - 1e-9)
             .sum()

@@ -66,8 +66,11 @@ fn parse_xwd(bytes: &[u8]) -> (usize, usize, Vec<u32>) {
 fn demo_window_shows_the_rendered_image() {
     for tool in ["Xvfb", "xwd"] {
         if !on_path(tool) {
-            eprintln!(
-                "skipping the window test: {tool} is not installed (apt-get install xvfb x11-apps)"
+            // Written to the terminal directly: the test harness would hide an eprintln.
+            use std::io::Write;
+            let _ = writeln!(
+                std::io::stderr(),
+                "skipped: the window test ({tool} is not installed: apt-get install xvfb x11-apps)"
             );
             return;
         }

@@ -433,3 +433,66 @@ fn depth_goes_to_a_one_channel_pfm_and_stats_are_printed() {
         assert!(stderr.contains(want), "{want}: {stderr}");
     }
 }
+
+#[test]
+fn the_shipped_scenes_render() {
+    let scenes = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../scenes");
+    let dir = scratch("scenes");
+    for name in [
+        "balls.nff",
+        "mount.nff",
+        "teapot.nff",
+        "tetra.nff",
+        "teapot.obj",
+    ] {
+        let out = srt()
+            .current_dir(&dir)
+            .arg("render")
+            .arg(scenes.join(name))
+            .args(["--size", "48x48", "--quiet"])
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{name}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    // The Cornell box with its materials and floor texture: red on the left, green on the
+    // right, both checker colours on the floor.
+    let out = srt()
+        .current_dir(&dir)
+        .arg("render")
+        .arg(scenes.join("cornell_box.obj"))
+        .args([
+            "--eye",
+            "278,273,-800",
+            "--target",
+            "278,273,0",
+            "--fov",
+            "40",
+        ])
+        .args(["--size", "96x96", "--quiet"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let (info, px) = decode_png(&dir.join("cornell_box.png"));
+    let at = |x: usize, y: usize| {
+        let i = (y * info.width as usize + x) * 3;
+        [px[i] as i32, px[i + 1] as i32, px[i + 2] as i32]
+    };
+    let (left, right) = (at(6, 48), at(89, 48));
+    assert!(left[0] > 2 * left[1] && left[0] > 20, "left wall {left:?}");
+    assert!(
+        right[1] > 2 * right[0] && right[1] > 20,
+        "right wall {right:?}"
+    );
+    let floor: Vec<[i32; 3]> = (10..86).map(|x| at(x, 86)).collect();
+    let reddish = floor.iter().filter(|c| c[0] > c[2] + 40).count();
+    let pale = floor.iter().filter(|c| (c[0] - c[2]).abs() < 40).count();
+    assert!(reddish > 5 && pale > 5, "the checker floor: {floor:?}");
+}

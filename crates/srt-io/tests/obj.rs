@@ -235,7 +235,12 @@ fn a_missing_material_library_is_a_warning() {
 fn the_bunny_loads_and_renders_with_a_plausible_camera() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/meshes/bunny.obj");
     let Ok(text) = std::fs::read_to_string(&path) else {
-        eprintln!("skipping the bunny: ../shared/data/meshes is not here");
+        // Written to the terminal directly: the test harness would hide an eprintln.
+        use std::io::Write;
+        let _ = writeln!(
+            std::io::stderr(),
+            "skipped: the bunny test (../shared/data/meshes is not here)"
+        );
         return;
     };
     let mut ctx = Context::default();

@@ -1,6 +1,7 @@
 //! The five SPD scenes against the SPD's own reference images: the same coverage (background
-//! versus objects) within 4% of the pixels. Reads ../shared/data/spd; skips with a message
-//! when it is absent (a user's clone has no ../shared).
+//! versus objects) within 4% of the pixels. Four of them ship in the repository's `scenes/`;
+//! gears (1.3 MB) is read from ../shared/data/spd, and skipped with a message on the terminal
+//! (not the captured output) when that is absent, as in a user's clone.
 //!
 //! Coverage here is geometric, not a colour guess: a pixel is covered when its centre ray
 //! reaches an opaque object, directly or through glass along the refracted path (the reference
@@ -16,9 +17,16 @@ use srt_core::render::{reflect, refract};
 use srt_core::scene::Scene;
 use std::path::PathBuf;
 
-fn spd_dir() -> Option<PathBuf> {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/spd");
-    d.is_dir().then_some(d)
+/// The folder holding `name`.nff and its reference: the repository's scenes/, else
+/// ../shared/data/spd.
+fn spd_dir(name: &str) -> Option<PathBuf> {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR"));
+    [
+        root.join("../../scenes"),
+        root.join("../../../shared/data/spd"),
+    ]
+    .into_iter()
+    .find(|d| d.join(format!("{name}.nff")).is_file())
 }
 
 /// Whether a ray sees an opaque object, directly or through glass along the refracted path
@@ -53,11 +61,16 @@ fn sees_opaque(scene: &Scene, ray: Ray, depth: u32) -> bool {
 
 #[test]
 fn spd_scenes_cover_what_the_reference_images_cover() {
-    let Some(dir) = spd_dir() else {
-        eprintln!("skipping the SPD comparison: ../shared/data/spd is not here");
-        return;
-    };
     for name in ["balls", "gears", "mount", "teapot", "tetra"] {
+        let Some(dir) = spd_dir(name) else {
+            // Written to the terminal directly: the test harness would hide an eprintln.
+            use std::io::Write;
+            let _ = writeln!(
+                std::io::stderr(),
+                "skipped: the SPD scene {name} (not in scenes/ and ../shared/data/spd is not here)"
+            );
+            continue;
+        };
         let text = std::fs::read_to_string(dir.join(format!("{name}.nff"))).unwrap();
         let mut ctx = Context::default();
         let report = srt_io::load_nff(name, &text, Default::default(), &mut ctx).unwrap();

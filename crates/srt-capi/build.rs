@@ -4,6 +4,9 @@
 use std::path::PathBuf;
 
 fn main() {
+    // libsrt.so carries a SONAME (libsrt.so.MAJOR, or libsrt.so.0.MINOR before 1.0), so
+    // programs record that name and install.sh can keep versions side by side.
+    println!("cargo:rustc-cdylib-link-arg=-Wl,-soname,{}", soname());
     println!("cargo:rerun-if-changed=src");
     println!("cargo:rerun-if-changed=cbindgen.toml");
     println!("cargo:rerun-if-env-changed=SRT_UPDATE_HEADER");
@@ -26,5 +29,16 @@ fn main() {
         // A header that cannot be generated is reported by the header test, not here: the
         // library itself still builds.
         Err(e) => println!("cargo:warning=cbindgen could not generate srt.h: {e}"),
+    }
+}
+
+/// The shared library's SONAME from the package version: libsrt.so.1 for 1.x, libsrt.so.0.1
+/// for 0.1.x (before 1.0 a minor version may break the ABI, as in Cargo's semver).
+fn soname() -> String {
+    let major = std::env::var("CARGO_PKG_VERSION_MAJOR").unwrap_or_default();
+    let minor = std::env::var("CARGO_PKG_VERSION_MINOR").unwrap_or_default();
+    match major.as_str() {
+        "0" => format!("libsrt.so.0.{minor}"),
+        _ => format!("libsrt.so.{major}"),
     }
 }

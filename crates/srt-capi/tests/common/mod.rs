@@ -49,6 +49,14 @@ pub fn precision_flags() -> Vec<&'static str> {
     }
 }
 
+/// libsrt.so's SONAME, as build.rs sets it.
+pub fn soname() -> String {
+    match env!("CARGO_PKG_VERSION_MAJOR") {
+        "0" => format!("libsrt.so.0.{}", env!("CARGO_PKG_VERSION_MINOR")),
+        major => format!("libsrt.so.{major}"),
+    }
+}
+
 /// How a C program links libsrt.
 #[derive(Clone, Copy, Debug)]
 pub enum Link {
@@ -90,6 +98,8 @@ pub fn build(name: &str, link: Link, dir: &Path) -> PathBuf {
         }
         Link::Shared => {
             assert!(lib.join("libsrt.so").exists());
+            // The program records the library's SONAME: let that name reach this build.
+            let _ = std::os::unix::fs::symlink("libsrt.so", lib.join(soname()));
             cmd.arg("-L")
                 .arg(&lib)
                 .arg("-lsrt")

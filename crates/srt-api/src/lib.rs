@@ -27,3 +27,19 @@ pub use context::{ApiResult, Context, MAX_LIGHTS, MAX_STACK_DEPTH};
 pub use enums::{MatrixMode, Primitive, SuperSamplingMode};
 pub use error::ApiError;
 pub use sink::SceneSink;
+
+// What a program using the API needs, so that `srt-api` is the one crate to import; the rest
+// of srt-core is there as `srt_api::core`.
+pub use srt_core as core;
+pub use srt_core::camera::Lens;
+pub use srt_core::image::{Image, ImageFormat, PngOptions};
+pub use srt_core::material::Material;
+pub use srt_core::math::{Mat4, Real, Rgba, Vec2, Vec3, Vec4};
+pub use srt_core::render::{Aov, RayCounts, RenderOutput, RenderSettings};
+pub use srt_core::scene::Scene;
+pub use srt_core::texture::{load_texture, load_texture_with, Texture, TextureError, Wrap};
+
+/// The Rust example of the repository's README, compiled as a doc test.
+#[doc = include_str!("../../../README.md")]
+#[cfg(doctest)]
+pub struct ReadmeExample;

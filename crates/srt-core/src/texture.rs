@@ -13,6 +13,45 @@
 //! ```
 
 use crate::math::{Real, Rgba, Vec2};
+use std::path::Path;
+
+/// Why [`load_texture`] failed: the file's path and the reason.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TextureError(pub String);
+
+impl std::fmt::Display for TextureError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for TextureError {}
+
+/// Reads a PNG or JPEG file as a repeating image texture, rows flipped so that v = 0 is the
+/// bottom of the picture (GL's convention).
+///
+/// ```no_run
+/// let floor = srt_core::texture::load_texture("scenes/floor.png").unwrap();
+/// ```
+pub fn load_texture(path: impl AsRef<Path>) -> Result<Texture, TextureError> {
+    load_texture_with(path.as_ref(), Wrap::Repeat)
+}
+
+/// [`load_texture`] with a choice of wrapping.
+pub fn load_texture_with(path: &Path, wrap: Wrap) -> Result<Texture, TextureError> {
+    let img = image::open(path)
+        .map_err(|e| TextureError(format!("cannot read the texture {}: {e}", path.display())))?
+        .to_rgba32f();
+    let (w, h) = img.dimensions();
+    let mut texels = Vec::with_capacity(w as usize * h as usize);
+    for y in (0..h).rev() {
+        for x in 0..w {
+            texels.push(img.get_pixel(x, y).0);
+        }
+    }
+    Texture::image(w, h, texels, wrap)
+        .ok_or_else(|| TextureError(format!("the texture {} is empty", path.display())))
+}
 
 /// What happens outside [0, 1].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -166,5 +205,28 @@ mod tests {
         assert!(Texture::checker(Rgba::ONE, Rgba::ZERO, 0.0).is_none());
         assert!(Texture::image(2, 2, vec![[0.0; 4]; 3], Wrap::Repeat).is_none());
         assert!(Texture::image(1, 1, vec![[f32::NAN, 0.0, 0.0, 1.0]], Wrap::Repeat).is_none());
+    }
+
+    #[test]
+    fn load_texture_reads_a_png_bottom_row_first() {
+        let path = std::env::temp_dir().join(format!("srt-texture-{}.png", std::process::id()));
+        // 1x2: red on top, blue below.
+        let mut img = crate::image::Image::new(1, 2, [1.0, 0.0, 0.0, 1.0]);
+        img.set_pixel(0, 1, [0.0, 0.0, 1.0, 1.0]);
+        img.write_png(&path, Default::default()).unwrap();
+        let t = load_texture(&path).unwrap();
+        std::fs::remove_file(&path).unwrap();
+        assert_eq!(
+            t.sample(Vec2::new(0.5, 0.25)),
+            Rgba::new(0.0, 0.0, 1.0, 1.0)
+        );
+        assert_eq!(
+            t.sample(Vec2::new(0.5, 0.75)),
+            Rgba::new(1.0, 0.0, 0.0, 1.0)
+        );
+        let err = load_texture("/nonexistent/t.png").unwrap_err();
+        assert!(err
+            .to_string()
+            .contains("cannot read the texture /nonexistent/t.png"));
     }
 }

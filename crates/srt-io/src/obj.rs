@@ -224,18 +224,7 @@ type NamedMaterial = (String, Material, Option<Texture>);
 
 /// Reads an image file as a texture (PNG or JPEG), rows flipped so that v = 0 is the bottom.
 fn load_texture(path: &Path, wrap: Wrap) -> Result<Texture, String> {
-    let img = image::open(path)
-        .map_err(|e| format!("cannot read the texture {}: {e}", path.display()))?
-        .to_rgba32f();
-    let (w, h) = img.dimensions();
-    let mut texels = Vec::with_capacity(w as usize * h as usize);
-    for y in (0..h).rev() {
-        for x in 0..w {
-            texels.push(img.get_pixel(x, y).0);
-        }
-    }
-    Texture::image(w, h, texels, wrap)
-        .ok_or_else(|| format!("the texture {} is empty", path.display()))
+    srt_core::texture::load_texture_with(path, wrap).map_err(|e| e.to_string())
 }
 
 /// A material being read: what `d`, `Tr` and `illum` said is applied when it ends.

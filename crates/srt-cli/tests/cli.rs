@@ -1,10 +1,22 @@
 //! The `srt` binary end to end: what it writes, what it prints and its exit codes.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn srt() -> Command {
     Command::new(env!("CARGO_BIN_EXE_srt"))
+}
+
+/// `srt render SCENE -o OUT ARGS…`.
+fn render_to(scene: &Path, out: &Path, args: &[&str]) -> std::process::Output {
+    srt()
+        .arg("render")
+        .arg(scene)
+        .arg("-o")
+        .arg(out)
+        .args(args)
+        .output()
+        .unwrap()
 }
 
 fn scratch(name: &str) -> PathBuf {
@@ -180,16 +192,14 @@ fn alpha_makes_the_background_transparent() {
     let obj = dir.join("square.obj");
     std::fs::write(&obj, SQUARE).unwrap();
     let png = dir.join("a.png");
-    let status = srt()
-        .arg("render")
-        .arg(&obj)
-        .arg("-o")
-        .arg(&png)
-        .args([
+    let status = render_to(
+        &obj,
+        &png,
+        &[
             "--alpha", "--size", "64x48", "--ss", "3", "--eye", "0,0,6", "--quiet",
-        ])
-        .status()
-        .unwrap();
+        ],
+    )
+    .status;
     assert!(status.success());
     let (info, px) = decode_png(&png);
     assert_eq!(info.color_type, png::ColorType::Rgba);
@@ -202,14 +212,7 @@ fn alpha_makes_the_background_transparent() {
     assert!(partial > 10, "{partial} edge pixels with partial coverage");
     // EXR keeps the alpha (and floats): the magic number and the channel names.
     let exr = dir.join("a.exr");
-    let status = srt()
-        .arg("render")
-        .arg(&obj)
-        .arg("-o")
-        .arg(&exr)
-        .args(["--alpha", "--size", "16x12", "--quiet"])
-        .status()
-        .unwrap();
+    let status = render_to(&obj, &exr, &["--alpha", "--size", "16x12", "--quiet"]).status;
     assert!(status.success());
     let bytes = std::fs::read(&exr).unwrap();
     assert_eq!(&bytes[..4], &[0x76, 0x2f, 0x31, 0x01]);
@@ -408,14 +411,7 @@ fn depth_goes_to_a_one_channel_pfm_and_stats_are_printed() {
     let nff = dir.join("ball.nff");
     std::fs::write(&nff, SCENE).unwrap();
     let pfm = dir.join("depth.pfm");
-    let out = srt()
-        .arg("render")
-        .arg(&nff)
-        .arg("-o")
-        .arg(&pfm)
-        .args(["--aov", "depth", "--stats", "--quiet"])
-        .output()
-        .unwrap();
+    let out = render_to(&nff, &pfm, &["--aov", "depth", "--stats", "--quiet"]);
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(out.status.success(), "{stderr}");
     let (w, h, c, v) = read_pfm(&pfm);

@@ -82,6 +82,7 @@ pub struct Context {
     error: Option<ApiError>,
     textures: Vec<Arc<Texture>>,
     aov: Option<Aov>,
+    transparent_background: bool,
 }
 
 impl Default for Context {
@@ -135,6 +136,7 @@ impl Context {
             error: None,
             textures: Vec::new(),
             aov: None,
+            transparent_background: false,
         })
     }
 
@@ -771,6 +773,13 @@ impl Context {
         self.set_state(true, |c| c.aov = aov)
     }
 
+    /// Makes camera rays that hit nothing transparent (alpha 0) and edges coverage-weighted
+    /// with straight alpha, for images composited later
+    /// ([`RenderSettings::transparent_background`]); off by default.
+    pub fn transparent_background(&mut self, on: bool) -> ApiResult {
+        self.set_state(true, |c| c.transparent_background = on)
+    }
+
     /// The render settings that the state describes.
     pub fn render_settings(&self) -> RenderSettings {
         let n = self.super_sampling_n;
@@ -789,6 +798,7 @@ impl Context {
             max_depth: self.max_depth,
             threads: self.threads,
             aov: self.aov,
+            transparent_background: self.transparent_background,
             ..RenderSettings::default()
         }
     }
@@ -836,7 +846,8 @@ impl Context {
             parts.ambient = self.scene_ambient;
             parts.lighting = self.lighting;
             parts.textures = self.textures.clone();
-            let scene = Arc::new(Scene::new(parts));
+            // The builder keeps the parts consistent; a refusal would be a bug here.
+            let scene = Arc::new(Scene::new(parts).map_err(|_| ApiError::InvalidOperation)?);
             self.scene = Some(scene.clone());
             Ok(scene)
         });

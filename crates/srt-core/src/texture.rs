@@ -13,6 +13,119 @@
 //! ```
 
 use crate::math::{Real, Rgba, Vec2};
+use std::path::Path;
+
+/// Why [`load_texture`] failed: the file's path and the reason.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct TextureError(pub String);
+
+impl std::fmt::Display for TextureError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for TextureError {}
+
+/// The most texels [`load_texture`] decodes (64 Mi, 1 GiB as RGBA floats); scene loaders set
+/// their own limit and pass it to [`decode_texture`].
+pub const DEFAULT_MAX_TEXTURE_TEXELS: u64 = 64 << 20;
+
+/// Reads a PNG or JPEG file as a repeating image texture, rows flipped so that v = 0 is the
+/// bottom of the picture (GL's convention).
+///
+/// ```no_run
+/// let floor = srt_core::texture::load_texture("scenes/floor.png").unwrap();
+/// ```
+///
+/// # Errors
+/// The file cannot be read or decoded, is empty, has more than
+/// [`DEFAULT_MAX_TEXTURE_TEXELS`] texels, or its texels cannot be allocated.
+pub fn load_texture(path: impl AsRef<Path>) -> Result<Texture, TextureError> {
+    load_texture_with(path.as_ref(), Wrap::Repeat)
+}
+
+/// [`load_texture`] with a choice of wrapping.
+///
+/// # Errors
+/// As [`load_texture`].
+pub fn load_texture_with(path: &Path, wrap: Wrap) -> Result<Texture, TextureError> {
+    let name = path.display().to_string();
+    let bytes = std::fs::read(path)
+        .map_err(|e| TextureError(format!("cannot read the texture {name}: {e}")))?;
+    decode_texture(&bytes, &name, DEFAULT_MAX_TEXTURE_TEXELS, wrap)
+}
+
+fn image_reader<'b>(
+    bytes: &'b [u8],
+    name: &str,
+) -> Result<image::ImageReader<std::io::Cursor<&'b [u8]>>, TextureError> {
+    image::ImageReader::new(std::io::Cursor::new(bytes))
+        .with_guessed_format()
+        .map_err(|e| TextureError(format!("cannot read the texture {name}: {e}")))
+}
+
+/// The width and height that an encoded image's header claims, read without decoding it.
+///
+/// # Errors
+/// The bytes are not a PNG or JPEG header.
+pub fn texture_size(bytes: &[u8], name: &str) -> Result<(u32, u32), TextureError> {
+    image_reader(bytes, name)?
+        .into_dimensions()
+        .map_err(|e| TextureError(format!("cannot read the texture {name}: {e}")))
+}
+
+/// Decodes an encoded PNG or JPEG image (`name` is for messages) as an image texture, rows
+/// flipped so that v = 0 is the bottom. The header is read first: more than `max_texels`
+/// texels is refused before anything is allocated, and the decoder then runs under `image`'s
+/// [`image::Limits`] for the size the header gave.
+///
+/// # Errors
+/// Not an image, empty, over `max_texels`, refused by the decoder's limits, or out of memory.
+pub fn decode_texture(
+    bytes: &[u8],
+    name: &str,
+    max_texels: u64,
+    wrap: Wrap,
+) -> Result<Texture, TextureError> {
+    let (w, h) = texture_size(bytes, name)?;
+    let n = w as u64 * h as u64;
+    if n == 0 {
+        return Err(TextureError(format!("the texture {name} is empty")));
+    }
+    if n > max_texels {
+        return Err(TextureError(format!(
+            "the texture {name} is {w}x{h}, more than the limit of {max_texels} texels a texture"
+        )));
+    }
+    let mut limits = image::Limits::default();
+    limits.max_image_width = Some(w);
+    limits.max_image_height = Some(h);
+    // The largest decoded form (16-bit RGBA, 8 bytes a texel) and some room.
+    limits.max_alloc = Some(n * 8 + (1 << 20));
+    let mut decoder = image_reader(bytes, name)?;
+    decoder.limits(limits);
+    let img = decoder
+        .decode()
+        .map_err(|e| TextureError(format!("cannot read the texture {name}: {e}")))?;
+    let mut texels: Vec<[f32; 4]> = Vec::new();
+    texels
+        .try_reserve_exact(n as usize)
+        .map_err(|_| TextureError(format!("out of memory for the texture {name} ({w}x{h})")))?;
+    if img.color().bytes_per_pixel() / img.color().channel_count() > 1 {
+        let img = img.into_rgba32f();
+        for y in (0..h).rev() {
+            texels.extend((0..w).map(|x| img.get_pixel(x, y).0));
+        }
+    } else {
+        let img = img.into_rgba8();
+        for y in (0..h).rev() {
+            texels.extend((0..w).map(|x| img.get_pixel(x, y).0.map(|c| c as f32 / 255.0)));
+        }
+    }
+    Texture::image(w, h, texels, wrap)
+        .ok_or_else(|| TextureError(format!("the texture {name} is empty")))
+}
 
 /// What happens outside [0, 1].
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
@@ -166,5 +279,28 @@ mod tests {
         assert!(Texture::checker(Rgba::ONE, Rgba::ZERO, 0.0).is_none());
         assert!(Texture::image(2, 2, vec![[0.0; 4]; 3], Wrap::Repeat).is_none());
         assert!(Texture::image(1, 1, vec![[f32::NAN, 0.0, 0.0, 1.0]], Wrap::Repeat).is_none());
+    }
+
+    #[test]
+    fn load_texture_reads_a_png_bottom_row_first() {
+        let path = std::env::temp_dir().join(format!("srt-texture-{}.png", std::process::id()));
+        // 1x2: red on top, blue below.
+        let mut img = crate::image::Image::new(1, 2, [1.0, 0.0, 0.0, 1.0]);
+        img.set_pixel(0, 1, [0.0, 0.0, 1.0, 1.0]);
+        img.write_png(&path, Default::default()).unwrap();
+        let t = load_texture(&path).unwrap();
+        std::fs::remove_file(&path).unwrap();
+        assert_eq!(
+            t.sample(Vec2::new(0.5, 0.25)),
+            Rgba::new(0.0, 0.0, 1.0, 1.0)
+        );
+        assert_eq!(
+            t.sample(Vec2::new(0.5, 0.75)),
+            Rgba::new(1.0, 0.0, 0.0, 1.0)
+        );
+        let err = load_texture("/nonexistent/t.png").unwrap_err();
+        assert!(err
+            .to_string()
+            .contains("cannot read the texture /nonexistent/t.png"));
     }
 }

@@ -53,7 +53,7 @@ impl Default for FilePolicy {
         Self {
             sandbox: None,
             max_file_bytes: 1 << 30,
-            max_texture_texels: 64 << 20,
+            max_texture_texels: srt_core::texture::DEFAULT_MAX_TEXTURE_TEXELS,
             texture_budget_texels: 128 << 20,
         }
     }

@@ -33,9 +33,14 @@
 //! - Parsing is linear: lines are read one at a time (blank lines cost nothing), columns are
 //!   counted as the words go, and faces of more than 16 vertices are triangulated (by
 //!   `earcut` past 64), never kept as one polygon whose every ray would test all its edges.
-//! - OBJ has no camera or lights: the default camera frames the bounding sphere from the front
-//!   and a little above (+z, +y), with a white directional light from the upper left behind
-//!   the camera and a scene ambient of 0.2; `eye`, `target` and `fov` override the camera.
+//! - OBJ has no camera or lights: the default camera looks at the centre of the bounds from the
+//!   front and a little above (+z, +y), as close as it can with every vertex inside the view
+//!   and a 5 % margin; the default light is a white point light just above and left of the
+//!   eye, so it follows the camera (into a Cornell box too), with a scene ambient of 0.2;
+//!   `eye`, `target` and `fov` override the camera.
+//! - `smooth_angle`: faces without normals get normals averaged over the faces around each
+//!   vertex that meet theirs at less than that angle (sharp edges stay sharp), instead of
+//!   their smoothing group's.
 
 use crate::error::{excerpt, FileLoc, LoadError, Warning};
 use crate::files::{self, FilePolicy};
@@ -45,7 +50,7 @@ use srt_api::SceneSink;
 use srt_core::material::Material;
 use srt_core::math::{Real, Rgba, Vec2, Vec3, Vec4};
 use srt_core::shape::TriangleAttributes;
-use srt_core::texture::{Texture, Wrap};
+use srt_core::texture::{self, Texture, Wrap};
 use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
 
@@ -60,6 +65,9 @@ pub struct ObjOptions {
     pub target: Option<Vec3>,
     /// Vertical field of view in degrees (45 by default).
     pub fov: Real,
+    /// Smooth the normals of faces without `vn` across edges sharper than this many degrees
+    /// (`None`: smoothing groups decide, as the file says).
+    pub smooth_angle: Option<Real>,
 }
 
 impl Default for ObjOptions {
@@ -69,6 +77,7 @@ impl Default for ObjOptions {
             eye: None,
             target: None,
             fov: 45.0,
+            smooth_angle: None,
         }
     }
 }
@@ -309,62 +318,24 @@ impl<'p> TextureCache<'p> {
         Ok(self.slots.len() - 1)
     }
 
-    /// Reads an image file as a texture (PNG or JPEG), rows flipped so that v = 0 is the
-    /// bottom: header first, then the decoder under limits for that size.
+    /// Reads an image file as a texture (PNG or JPEG), within the policy's limit and the
+    /// load's budget (both checked from the header, before decoding).
     fn load(&mut self, path: &Path, wrap: Wrap) -> Result<Texture, String> {
-        let name = path.display();
+        let name = path.display().to_string();
         let bytes = files::read_file(path, self.policy)
             .map_err(|e| format!("cannot read the texture {name}: {}", e.reason()))?;
-        let reader = || {
-            image::ImageReader::new(std::io::Cursor::new(&bytes[..]))
-                .with_guessed_format()
-                .map_err(|e| format!("cannot read the texture {name}: {e}"))
-        };
-        let (w, h) = reader()?
-            .into_dimensions()
-            .map_err(|e| format!("cannot read the texture {name}: {e}"))?;
+        let (w, h) = texture::texture_size(&bytes, &name).map_err(|e| e.0)?;
         let n = w as u64 * h as u64;
-        if n == 0 {
-            return Err(format!("the texture {name} is empty"));
-        }
-        if n > self.policy.max_texture_texels {
-            return Err(format!(
-                "the texture {name} is {w}x{h}, more than the limit of {} texels a texture",
-                self.policy.max_texture_texels
-            ));
-        }
         if self.texels + n > self.policy.texture_budget_texels {
             return Err(format!(
                 "the texture {name} ({w}x{h}) would take the textures past their budget of {} texels",
                 self.policy.texture_budget_texels
             ));
         }
-        let mut limits = image::Limits::default();
-        limits.max_image_width = Some(w);
-        limits.max_image_height = Some(h);
-        // The largest decoded form (16-bit RGBA, 8 bytes a texel) and some room.
-        limits.max_alloc = Some(n * 8 + (1 << 20));
-        let mut decoder = reader()?;
-        decoder.limits(limits);
-        let img = decoder
-            .decode()
-            .map_err(|e| format!("cannot read the texture {name}: {e}"))?;
-        let oom = || format!("out of memory for the texture {name} ({w}x{h})");
-        let mut texels: Vec<[f32; 4]> = Vec::new();
-        texels.try_reserve_exact(n as usize).map_err(|_| oom())?;
-        if img.color().bytes_per_pixel() / img.color().channel_count() > 1 {
-            let img = img.into_rgba32f();
-            for y in (0..h).rev() {
-                texels.extend((0..w).map(|x| img.get_pixel(x, y).0));
-            }
-        } else {
-            let img = img.into_rgba8();
-            for y in (0..h).rev() {
-                texels.extend((0..w).map(|x| img.get_pixel(x, y).0.map(|c| c as f32 / 255.0)));
-            }
-        }
+        let texture = texture::decode_texture(&bytes, &name, self.policy.max_texture_texels, wrap)
+            .map_err(|e| e.0)?;
         self.texels += n;
-        Texture::image(w, h, texels, wrap).ok_or_else(|| format!("the texture {name} is empty"))
+        Ok(texture)
     }
 }
 
@@ -737,6 +708,40 @@ pub fn load_obj_with(
         }
     }
 
+    // With `smooth_angle`: the faces without normals around each vertex, with their normals.
+    let cos_limit = options
+        .smooth_angle
+        .map(|a| a.clamp(0.0, 180.0).to_radians().cos());
+    // Vertices are matched by position, not index, so that patches whose seams repeat a
+    // vertex (the Utah teapot's) are smoothed across.
+    let key = |v: usize| {
+        let p = positions[v];
+        [
+            p.x.to_bits() as u64,
+            p.y.to_bits() as u64,
+            p.z.to_bits() as u64,
+        ]
+    };
+    let mut around: HashMap<[u64; 3], Vec<Vec3>> = HashMap::new();
+    if cos_limit.is_some() {
+        for f in faces
+            .iter()
+            .filter(|f| f.corners.iter().any(|c| c.n.is_none()))
+        {
+            let n = face_normal(f);
+            for corner in &f.corners {
+                around.entry(key(corner.v)).or_default().push(n);
+            }
+        }
+    }
+    let by_angle = |own: Vec3, v: usize| -> Vec3 {
+        let (unit, cos_limit) = (own.normalize_or_zero(), cos_limit.unwrap_or(1.0));
+        around[&key(v)]
+            .iter()
+            .filter(|n| n.normalize_or_zero().dot(unit) >= cos_limit - 1e-9)
+            .sum()
+    };
+
     // Lens, camera and light.
     let bounds = srt_core::math::Aabb::from_points(positions.iter().copied());
     let centre = if positions.is_empty() {
@@ -761,20 +766,33 @@ pub fn load_obj_with(
     sink.set_size(w, h)
         .map_err(|e| LoadError::refused(&file, &format!("image size {w}x{h}"), e))?;
     let aspect = w as Real / h as Real;
-    // Fit the bounding sphere in the narrower of the two fields of view.
-    let half_vertical = options.fov.to_radians() * 0.5;
-    let half_horizontal = (half_vertical.tan() * aspect).atan();
-    let distance = radius / half_vertical.min(half_horizontal).sin() * 1.05;
     let target = options.target.unwrap_or(centre);
-    let eye = options
-        .eye
-        .unwrap_or(centre + Vec3::new(0.0, 0.35, 1.0).normalize() * distance);
-    sink.perspective(
-        options.fov,
-        aspect,
-        (distance - radius).max(radius * 1e-3).min(distance * 0.5) * 0.1,
-    )
-    .map_err(api)?;
+    // Frame the vertices: the nearest distance along the default direction at which every
+    // vertex is inside both fields of view, less a 5 % margin.
+    let back = Vec3::new(0.0, 0.35, 1.0).normalize();
+    let right = (-back).cross(Vec3::Y).normalize();
+    let up = right.cross(-back);
+    let tan_v = (options.fov.to_radians() * 0.5).tan() * 0.95;
+    let tan_h = tan_v * aspect;
+    let (mut distance, mut nearest) = (0.0 as Real, Real::INFINITY);
+    for p in &positions {
+        let q = *p - centre;
+        let z = q.dot(back);
+        let need = (q.dot(right).abs() / tan_h).max(q.dot(up).abs() / tan_v);
+        distance = distance.max(z + need.max(radius * 1e-3));
+    }
+    if positions.is_empty() {
+        distance = radius / tan_v.min(tan_h);
+    }
+    for p in &positions {
+        nearest = nearest.min(distance - (*p - centre).dot(back));
+    }
+    let eye = options.eye.unwrap_or(centre + back * distance);
+    let near = match options.eye {
+        Some(_) => radius * 1e-3,
+        None => (nearest * 0.5).max(radius * 1e-4),
+    };
+    sink.perspective(options.fov, aspect, near).map_err(api)?;
     sink.look_at(eye, target, Vec3::Y).map_err(|e| {
         LoadError::refused(
             &file,
@@ -789,9 +807,13 @@ pub fn load_obj_with(
     sink.begin_scene().map_err(api)?;
     sink.light_index(0).map_err(api)?;
     sink.enable_light(0, true).map_err(api)?;
-    let to_light = (eye - target).normalize_or_zero() + Vec3::new(-0.5, 0.8, 0.0);
-    sink.light_position(Vec4::from((to_light.normalize_or_zero(), 0.0)))
-        .map_err(api)?;
+    // A headlight: a point light a little above and left of the eye, so that whatever the
+    // camera sees is lit (a directional light is shut out by a box's walls).
+    let view = target - eye;
+    let side = view.cross(Vec3::Y).normalize_or(Vec3::X);
+    let lift = side.cross(view).normalize_or(Vec3::Y);
+    let light = eye + (lift * 0.25 - side * 0.15) * view.length();
+    sink.light_position(Vec4::from((light, 1.0))).map_err(api)?;
     report.lights = 1;
 
     let mut current = usize::MAX;
@@ -799,6 +821,7 @@ pub fn load_obj_with(
     let mut slots = textures.slots;
     let mut skipped = 0usize;
     for f in &faces {
+        let own = face_normal(f);
         if f.material != current {
             current = f.material;
             let mut m = materials[current].1;
@@ -812,9 +835,12 @@ pub fn load_obj_with(
         }
         let corner_normal = |k: &Corner| -> Option<Vec3> {
             k.n.map(|i| normals[i]).or_else(|| {
-                (f.smoothing != 0)
-                    .then(|| smooth[&(f.smoothing, k.v)])
-                    .filter(|n| *n != Vec3::ZERO)
+                let n = match cos_limit {
+                    Some(_) => by_angle(own, k.v),
+                    None if f.smoothing != 0 => smooth[&(f.smoothing, k.v)],
+                    None => Vec3::ZERO,
+                };
+                (n != Vec3::ZERO).then_some(n)
             })
         };
         let has_normals = f.corners.iter().all(|k| corner_normal(k).is_some());

@@ -156,6 +156,7 @@ fn map_kd_textures_the_material_and_modulates_the_diffuse_colour() {
         eye: Some(Vec3::new(0.0, 0.0, 5.0)),
         target: Some(Vec3::ZERO),
         fov: 30.0,
+        ..Default::default()
     };
     srt_io::load_obj(&path, obj, options, &mut ctx).unwrap();
     ctx.lighting_enabled(false).unwrap();
@@ -239,7 +240,12 @@ fn a_missing_material_library_is_a_warning() {
 fn the_bunny_loads_and_renders_with_a_plausible_camera() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../../shared/data/meshes/bunny.obj");
     let Ok(text) = std::fs::read_to_string(&path) else {
-        eprintln!("skipping the bunny: ../shared/data/meshes is not here");
+        // Written to the terminal directly: the test harness would hide an eprintln.
+        use std::io::Write;
+        let _ = writeln!(
+            std::io::stderr(),
+            "skipped: the bunny test (../shared/data/meshes is not here)"
+        );
         return;
     };
     let mut ctx = Context::default();

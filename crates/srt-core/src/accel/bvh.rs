@@ -87,6 +87,23 @@ impl Bvh {
         self.nodes.len()
     }
 
+    /// The depth of the deepest leaf (the root alone is depth 0; for statistics).
+    pub fn depth(&self) -> usize {
+        let mut deepest = 0;
+        let mut stack = vec![(0usize, 0usize)];
+        while let Some((node, depth)) = stack.pop() {
+            let Some(n) = self.nodes.get(node) else {
+                continue;
+            };
+            deepest = deepest.max(depth);
+            if n.count == 0 && !self.indices.is_empty() {
+                stack.push((n.first as usize, depth + 1));
+                stack.push((n.first as usize + 1, depth + 1));
+            }
+        }
+        deepest
+    }
+
     /// The bounds of everything in the tree.
     pub fn bounds(&self) -> Aabb {
         self.nodes.first().map_or(Aabb::EMPTY, |n| n.bounds)
@@ -121,7 +138,14 @@ impl Bvh {
             if n.count > 0 {
                 let first = n.first as usize;
                 for &i in &self.indices[first..first + n.count as usize] {
-                    if let Some(t) = hit(i, limit) {
+                    // Once there is a hit, ask for hits at `limit` too (the shapes' interval
+                    // is open), so that a tie goes to the lower id, as in the list.
+                    let reach = if best.is_some() {
+                        limit.next_up()
+                    } else {
+                        limit
+                    };
+                    if let Some(t) = hit(i, reach) {
                         if t < limit || (t == limit && best.is_some_and(|b| i < b.0)) {
                             limit = t;
                             best = Some((i, t));

@@ -42,6 +42,10 @@ pub struct RayCounts {
     pub primary: u64,
     /// Reflected and refracted rays.
     pub secondary: u64,
+    /// Reflected rays (part of `secondary`).
+    pub reflected: u64,
+    /// Refracted rays (part of `secondary`).
+    pub refracted: u64,
     /// Shadow rays.
     pub shadow: u64,
 }
@@ -56,6 +60,8 @@ impl RayCounts {
     pub fn add(&mut self, o: &RayCounts) {
         self.primary += o.primary;
         self.secondary += o.secondary;
+        self.reflected += o.reflected;
+        self.refracted += o.refracted;
         self.shadow += o.shadow;
     }
 }
@@ -88,6 +94,14 @@ impl<'a> Tracer<'a> {
         self.counts.primary += 1;
         self.budget = MAX_SECONDARY_RAYS;
         self.trace(ray, 1, 1.0)
+    }
+
+    /// [`Tracer::trace_primary`], or `None` when the camera ray hits nothing (for a
+    /// transparent background).
+    pub fn trace_primary_hit(&mut self, ray: &Ray) -> Option<Rgba> {
+        self.counts.primary += 1;
+        let (id, t) = self.scene.intersect(ray, 0.0, Real::INFINITY)?;
+        Some(self.shade(ray, id, t, 1, 1.0))
     }
 
     fn trace(&mut self, ray: &Ray, depth: u32, weight: Real) -> Rgba {
@@ -156,6 +170,7 @@ impl<'a> Tracer<'a> {
                     dir = reflect(d, n);
                 }
                 self.counts.secondary += 1;
+                self.counts.reflected += 1;
                 let c = self.trace(&Ray::new(p + n * eps, dir), depth + 1, share * r);
                 color += c.truncate() * r;
             }
@@ -165,6 +180,7 @@ impl<'a> Tracer<'a> {
                 let w = tint.max_element();
                 if w > 0.0 && share * w >= self.cutoff && self.take_budget() {
                     self.counts.secondary += 1;
+                    self.counts.refracted += 1;
                     let c = self.trace(&Ray::new(p - n * eps, dir), depth + 1, share * w);
                     color += c.truncate() * tint;
                 }
@@ -313,7 +329,7 @@ mod tests {
                 let s = Sphere::new(&Transform::IDENTITY, Vec3::ZERO, 10.0).unwrap();
                 parts.add_shape(Shape::Sphere(s), m);
             }
-            Scene::new(parts)
+            Scene::new(parts).unwrap()
         };
         let ray = Ray::new(
             Vec3::new(0.0, 0.0, 1.5),

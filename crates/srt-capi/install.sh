@@ -25,8 +25,11 @@ fi
 version=$(sed -n 's/^version = "\(.*\)"/\1/p' "$root/Cargo.toml" | head -n 1)
 install -d "$prefix/lib/pkgconfig" "$prefix/include"
 install -m 644 "$target/libsrt.a" "$prefix/lib/"
-soname=$(objdump -p "$target/libsrt.so" 2>/dev/null | sed -n 's/^ *SONAME *//p')
-soname=${soname:-libsrt.so}
+# The SONAME build.rs gives the library: libsrt.so.MAJOR, or libsrt.so.0.MINOR before 1.0.
+case "$version" in
+  0.*) soname=libsrt.so.0.$(echo "$version" | cut -d. -f2) ;;
+  *) soname=libsrt.so.$(echo "$version" | cut -d. -f1) ;;
+esac
 install -m 755 "$target/libsrt.so" "$prefix/lib/libsrt.so.$version"
 if [ "$soname" != "libsrt.so.$version" ]; then ln -sf "libsrt.so.$version" "$prefix/lib/$soname"; fi
 ln -sf "$soname" "$prefix/lib/libsrt.so"

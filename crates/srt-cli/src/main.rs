@@ -280,6 +280,7 @@ fn main() -> ExitCode {
     if let Err(e) = write(&rendered, ctx.render_settings().aov, &out, format, &opts) {
         return fail(EXIT_RENDER, format!("cannot write {}: {e}", out.display()));
     }
+    safety::output_written();
     if !opts.quiet {
         let secs = rendered.elapsed.as_secs_f64();
         let rays = rendered.rays.total();

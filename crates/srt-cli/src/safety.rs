@@ -68,6 +68,14 @@ pub fn read_scene(scene: &Path, policy: &FilePolicy) -> Result<String, String> {
     srt_io::decode_text_owned(&name, bytes, true).map_err(|e| e.to_string())
 }
 
+/// Set once the output file is complete, so that a signal after it says so.
+static OUTPUT_WRITTEN: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Records that the output file is complete (a later signal no longer claims otherwise).
+pub fn output_written() {
+    OUTPUT_WRITTEN.store(true, std::sync::atomic::Ordering::SeqCst);
+}
+
 /// On SIGINT or SIGTERM: remove the temporary file of an image being written, say so, and
 /// exit with 128 + the signal. Without the handler the process would die leaving it behind.
 pub fn remove_temporary_files_on_signals() {
@@ -78,7 +86,11 @@ pub fn remove_temporary_files_on_signals() {
     std::thread::spawn(move || {
         if let Some(signal) = signals.forever().next() {
             srt_core::image::remove_unfinished_files();
-            eprintln!("srt: stopped by signal {signal}; no output was written");
+            if OUTPUT_WRITTEN.load(std::sync::atomic::Ordering::SeqCst) {
+                eprintln!("srt: stopped by signal {signal}; the output was already written");
+            } else {
+                eprintln!("srt: stopped by signal {signal}; no output was written");
+            }
             std::process::exit(128 + signal);
         }
     });

@@ -351,16 +351,20 @@ fn view_options_apply_to_nff_and_never_blame_the_scene() {
     let dir = scratch("view");
     let nff = dir.join("ball.nff");
     std::fs::write(&nff, SCENE).unwrap();
-    // The file's eye is at distance 5: from 10 the sphere is about half as wide, and a
-    // narrower field of view makes it wider again.
-    let width = |args: &[&str]| extent_of(&render_ids(&dir, Some(&nff), args), 1.0).0;
+    // The file's eye is at distance 5: from 10 the unit sphere's width shrinks by
+    // tan(asin(1/10)) / tan(asin(1/5)) = 0.492, and a narrower field of view makes it wider
+    // again. At 200x150 the sphere spans about 74 pixels, so whole pixels cost < 3 %.
+    let width = |args: &[&str]| {
+        let args: Vec<&str> = args.iter().copied().chain(["--size", "200x150"]).collect();
+        extent_of(&render_ids(&dir, Some(&nff), &args), 1.0).0
+    };
     let (file, far, narrow) = (
         width(&[]),
         width(&["--eye", "0,0,10"]),
         width(&["--fov", "20"]),
     );
     assert!(
-        (far as f64 / file as f64 - 0.47).abs() < 0.08,
+        (far as f64 / file as f64 - 0.492).abs() < 0.03,
         "{file} -> {far}"
     );
     assert!(narrow as f64 > 1.9 * file as f64, "{file} -> {narrow}");

@@ -112,15 +112,25 @@ pub fn decode_texture(
     texels
         .try_reserve_exact(n as usize)
         .map_err(|_| TextureError(format!("out of memory for the texture {name} ({w}x{h})")))?;
-    if img.color().bytes_per_pixel() / img.color().channel_count() > 1 {
-        let img = img.into_rgba32f();
-        for y in (0..h).rev() {
-            texels.extend((0..w).map(|x| img.get_pixel(x, y).0));
-        }
-    } else {
-        let img = img.into_rgba8();
-        for y in (0..h).rev() {
-            texels.extend((0..w).map(|x| img.get_pixel(x, y).0.map(|c| c as f32 / 255.0)));
+    // Texel by texel from the decoded image, with no second full-size copy: 16-bit sources
+    // keep their precision, everything else (8-bit, palette, grey) goes through RGBA8.
+    use image::{DynamicImage, GenericImageView, Pixel};
+    let wide = |p: image::Rgba<u16>| p.0.map(|c| c as f32 / 65535.0);
+    for y in (0..h).rev() {
+        match &img {
+            DynamicImage::ImageRgba16(b) => {
+                texels.extend((0..w).map(|x| wide(*b.get_pixel(x, y))));
+            }
+            DynamicImage::ImageRgb16(b) => {
+                texels.extend((0..w).map(|x| wide(b.get_pixel(x, y).to_rgba())));
+            }
+            DynamicImage::ImageLuma16(b) => {
+                texels.extend((0..w).map(|x| wide(b.get_pixel(x, y).to_rgba())));
+            }
+            DynamicImage::ImageLumaA16(b) => {
+                texels.extend((0..w).map(|x| wide(b.get_pixel(x, y).to_rgba())));
+            }
+            _ => texels.extend((0..w).map(|x| img.get_pixel(x, y).0.map(|c| c as f32 / 255.0))),
         }
     }
     Texture::image(w, h, texels, wrap)

@@ -326,6 +326,12 @@ impl<'p> TextureCache<'p> {
             .map_err(|e| format!("cannot read the texture {name}: {}", e.reason()))?;
         let (w, h) = texture::texture_size(&bytes, &name).map_err(|e| e.0)?;
         let n = w as u64 * h as u64;
+        if n > self.policy.max_texture_texels {
+            return Err(format!(
+                "the texture {name} is {w}x{h}, more than the limit of {} texels a texture",
+                self.policy.max_texture_texels
+            ));
+        }
         if self.texels + n > self.policy.texture_budget_texels {
             return Err(format!(
                 "the texture {name} ({w}x{h}) would take the textures past their budget of {} texels",

@@ -190,14 +190,21 @@ fn color_buffer() -> std::sync::MutexGuard<'static, ColorBuffer> {
 }
 
 /// Refills the colour buffer from the framebuffer (the clear colour where there is none), in
-/// place when the size is unchanged so that pointers stay valid.
-fn reload(s: &State, b: &mut ColorBuffer) {
+/// place when the size is unchanged so that pointers stay valid. A buffer whose memory cannot
+/// be had records `SRT_OUT_OF_MEMORY` and leaves the buffer empty.
+fn reload(s: &mut State, b: &mut ColorBuffer) {
     let Some(ctx) = s.ctx.as_ref() else {
         return;
     };
     let (w, h) = ctx.size();
     let n = w as usize * h as usize;
     let clear = Color::from_rgba(ctx.clear_value());
+    if n > b.colors.len() && b.colors.try_reserve_exact(n - b.colors.len()).is_err() {
+        b.colors = Vec::new();
+        (b.width, b.height, b.touched) = (0, 0, false);
+        s.record(ApiError::OutOfMemory);
+        return;
+    }
     b.colors.resize(n, clear);
     match s.framebuffer.as_ref() {
         Some(img) if (img.width(), img.height()) == (w, h) => {
@@ -217,9 +224,15 @@ fn reload(s: &State, b: &mut ColorBuffer) {
 
 /// Copies the colour buffer into the framebuffer.
 fn store(s: &mut State, b: &ColorBuffer) {
-    let fb = s
-        .framebuffer
-        .get_or_insert_with(|| Image::new(b.width, b.height, [0.0; 4]));
+    if s.framebuffer.is_none() {
+        match Image::try_new(b.width, b.height, [0.0; 4]) {
+            Some(img) => s.framebuffer = Some(img),
+            None => return s.record(ApiError::OutOfMemory),
+        }
+    }
+    let Some(fb) = s.framebuffer.as_mut() else {
+        return;
+    };
     if (fb.width(), fb.height()) != (b.width, b.height) {
         return;
     }
@@ -239,6 +252,9 @@ fn pixel(s: &mut State, x: c_int, y: c_int) -> Option<*mut Color> {
     let mut b = color_buffer();
     if (b.width, b.height) != (w, h) {
         reload(s, &mut b);
+        if (b.width, b.height) != (w, h) {
+            return None; // out of memory, recorded
+        }
     }
     if x < 0 || y < 0 || x as u32 >= w || y as u32 >= h {
         drop(b);

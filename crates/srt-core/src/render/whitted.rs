@@ -91,15 +91,15 @@ impl<'a> Tracer<'a> {
 
     /// The colour seen along a camera ray (not clamped).
     pub fn trace_primary(&mut self, ray: &Ray) -> Rgba {
-        self.counts.primary += 1;
-        self.budget = MAX_SECONDARY_RAYS;
-        self.trace(ray, 1, 1.0)
+        self.trace_primary_hit(ray)
+            .unwrap_or(self.scene.parts().background)
     }
 
     /// [`Tracer::trace_primary`], or `None` when the camera ray hits nothing (for a
-    /// transparent background).
+    /// transparent background). Each camera ray starts with a full ray-tree budget.
     pub fn trace_primary_hit(&mut self, ray: &Ray) -> Option<Rgba> {
         self.counts.primary += 1;
+        self.budget = MAX_SECONDARY_RAYS;
         let (id, t) = self.scene.intersect(ray, 0.0, Real::INFINITY)?;
         Some(self.shade(ray, id, t, 1, 1.0))
     }
@@ -176,7 +176,8 @@ impl<'a> Tracer<'a> {
             }
             if let Some(dir) = refracted {
                 // Per channel: the filter colour tints what is seen through the surface.
-                let tint = m.filter * tr;
+                // Clamped as shadow rays clamp it, so no child outweighs its parent.
+                let tint = (m.filter * tr).min(Vec3::ONE);
                 let w = tint.max_element();
                 if w > 0.0 && share * w >= self.cutoff && self.take_budget() {
                     self.counts.secondary += 1;

@@ -18,12 +18,11 @@
 //!   are reserved without aborting: when memory cannot be had the call sets
 //!   `SRT_OUT_OF_MEMORY` and the program lives on.
 //!
-//! Rust code (such as the `srt` command line) uses the safe [`window`] module directly.
+//! The window is the `srt-window` crate's, which Rust code (such as the `srt` command line)
+//! uses directly.
 #![allow(non_snake_case, non_camel_case_types)]
 #![warn(missing_docs)]
 #![allow(clippy::unnecessary_cast)]
-
-pub mod window;
 
 /// cbindgen:ignore
 /// The original C SRT's names that `srt.h` lacks (declared by the headers in include/compat).
@@ -35,11 +34,11 @@ use srt_core::math::{Real, Rgba, Vec3, Vec4};
 use srt_core::render::RenderSettings;
 use srt_core::scene::Scene;
 use srt_core::texture::{Texture, Wrap};
+use srt_window::Window;
 use std::cell::RefCell;
 use std::ffi::{c_char, c_int, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 use std::sync::{Arc, Mutex};
-use window::Window;
 
 /// The scalar type of every coordinate and colour: `double`, or `float` when the library is
 /// built with the `single` feature (compile C code against that library with `-DSRT_SINGLE`).
@@ -171,12 +170,12 @@ fn draw(force: bool) -> Result<(), ApiError> {
         return Ok(());
     };
     let rendered = catch_unwind(AssertUnwindSafe(|| {
-        let render = |observer: window::TileObserver| {
+        let render = |observer: srt_window::TileObserver| {
             srt_core::render::render_with(&scene, &settings, observer).map_err(ApiError::from)
         };
         WINDOW.with(|w| match w.borrow_mut().as_mut() {
             Some(window) if window.is_open() => {
-                window::render_showing(window, &|_, _, _| {}, render)
+                srt_window::render_showing(window, &|_, _, _| {}, render)
             }
             _ => render(&|_, _, _| {}),
         })

@@ -13,11 +13,11 @@ mod view;
 
 use clap::{ArgAction, Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
-use srt::window::Window;
 use srt_api::{Context, SuperSamplingMode};
 use srt_core::image::{ImageFormat, PngOptions};
 use srt_core::math::{Real, Vec3, Vec4};
 use srt_core::render::{display_aov, Aov, RenderOutput, Tile};
+use srt_window::Window;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -519,7 +519,7 @@ fn render(
         }
     };
     let out = match window {
-        Some(w) => srt::window::render_into_with(w, ctx, &on_tile),
+        Some(w) => srt_window::render_into_with(w, ctx, &on_tile),
         None => ctx.render_with(&on_tile),
     };
     if let Some(b) = bar {

@@ -4,15 +4,18 @@
 //! otherwise it is headless: an off-screen buffer of the same size, so the same program still
 //! runs (and saves images) on a server. [`render_into`] renders a context's scene while the
 //! window shows each tile as it finishes. Esc or the close button closes the window.
+//! Used by the `srt` command line and by the C API (`srtCreateWindow`).
 //!
 //! ```no_run
-//! use srt::window::{render_into, Window};
+//! use srt_window::{render_into, Window};
 //! let mut ctx = srt_api::Context::with_size(320, 240).unwrap();
 //! srt_api::demo::original_demo(&mut ctx).unwrap();
 //! let mut window = Window::open("demo", 320, 240);
 //! let out = render_into(&mut window, &mut ctx).unwrap();
 //! window.wait_close();
 //! ```
+
+#![warn(missing_docs)]
 
 use srt_api::{ApiResult, Context};
 use srt_core::image::{quantize, Image};

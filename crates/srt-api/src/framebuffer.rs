@@ -177,7 +177,10 @@ impl DrawJob {
     ///
     /// # Errors
     /// What the renderer reports (`OutOfMemory` for an image whose memory cannot be had).
-    pub fn render(&self, observer: &(dyn Fn(&Tile, usize, usize) + Sync)) -> ApiResult<RenderOutput> {
+    pub fn render(
+        &self,
+        observer: &(dyn Fn(&Tile, usize, usize) + Sync),
+    ) -> ApiResult<RenderOutput> {
         srt_core::render::render_with(&self.scene, &self.settings, observer).map_err(ApiError::from)
     }
 }
@@ -400,8 +403,15 @@ mod tests {
         let img = fb.image_mut().unwrap();
         img.set_pixel(0, 1, [2.0, -1.0, 0.5, 1.0]); // bottom-left, out of range on purpose
         let mut floats = [9.0f32; 4];
-        fb.read_pixels(0, 0, 1, 1, PixelFormat::Rgba, PixelsMut::Floats(&mut floats))
-            .unwrap();
+        fb.read_pixels(
+            0,
+            0,
+            1,
+            1,
+            PixelFormat::Rgba,
+            PixelsMut::Floats(&mut floats),
+        )
+        .unwrap();
         assert_eq!(floats, [1.0, 0.0, 0.5, 1.0]);
         let mut bytes = [0u8; 6];
         fb.read_pixels(0, 0, 2, 1, PixelFormat::Rgb, PixelsMut::Bytes(&mut bytes))
@@ -419,7 +429,10 @@ mod tests {
         assert_eq!(read(&fb, 0, 1, &mut bytes), Err(ApiError::InvalidOperation));
         fb.clear(&context(2, 2)).unwrap();
         assert_eq!(read(&fb, 1, 2, &mut bytes), Err(ApiError::InvalidValue));
-        assert_eq!(read(&fb, 0, 2, &mut bytes[..7]), Err(ApiError::InvalidOperation));
+        assert_eq!(
+            read(&fb, 0, 2, &mut bytes[..7]),
+            Err(ApiError::InvalidOperation)
+        );
         assert_eq!(bytes, [7; 16], "nothing written on error");
         assert_eq!(fb.block_len(0, 0, 2, 2, PixelFormat::Rgb), Ok(12));
         assert_eq!(block_bytes(2, 3, PixelFormat::Rgba, PixelType::Float), 96);
@@ -429,9 +442,15 @@ mod tests {
     fn a_scene_is_drawn_once_until_it_or_the_settings_change() {
         let mut ctx = context(8, 8);
         let mut fb = FrameBuffer::new();
-        assert_eq!(fb.draw_job(&ctx, false).err(), Some(ApiError::InvalidOperation));
+        assert_eq!(
+            fb.draw_job(&ctx, false).err(),
+            Some(ApiError::InvalidOperation)
+        );
         red_sphere_scene(&mut ctx);
-        let job = fb.draw_job(&ctx, false).unwrap().expect("nothing drawn yet");
+        let job = fb
+            .draw_job(&ctx, false)
+            .unwrap()
+            .expect("nothing drawn yet");
         let out = job.render(&|_, _, _| {}).unwrap();
         assert!(fb.store(&ctx, job, out.image));
         assert_eq!(fb.image().unwrap().pixel(4, 4), [1.0, 0.0, 0.0, 1.0]);
@@ -439,7 +458,10 @@ mod tests {
         assert!(fb.draw_job(&ctx, false).unwrap().is_none(), "already drawn");
         assert!(fb.draw_job(&ctx, true).unwrap().is_some(), "forced");
         ctx.max_depth(2).unwrap();
-        assert!(fb.draw_job(&ctx, false).unwrap().is_some(), "settings changed");
+        assert!(
+            fb.draw_job(&ctx, false).unwrap().is_some(),
+            "settings changed"
+        );
         // A clear keeps the drawn scene: showing the buffer then shows the cleared image.
         ctx.max_depth(6).unwrap();
         fb.clear(&ctx).unwrap();
@@ -475,11 +497,10 @@ mod tests {
 
     #[test]
     fn texels_decode_to_rgba_floats_with_the_wrap_set() {
-        let rgb = decode_texels(PixelFormat::Rgb, Texels::Bytes(&[255, 0, 51, 0, 255, 0]))
-            .unwrap();
+        let rgb = decode_texels(PixelFormat::Rgb, Texels::Bytes(&[255, 0, 51, 0, 255, 0])).unwrap();
         assert_eq!(rgb, vec![[1.0, 0.0, 0.2, 1.0], [0.0, 1.0, 0.0, 1.0]]);
-        let rgba = decode_texels(PixelFormat::Rgba, Texels::Floats(&[0.5, 0.25, 0.0, 0.75]))
-            .unwrap();
+        let rgba =
+            decode_texels(PixelFormat::Rgba, Texels::Floats(&[0.5, 0.25, 0.0, 0.75])).unwrap();
         assert_eq!(rgba, vec![[0.5, 0.25, 0.0, 0.75]]);
         let mut unpack = TextureUnpack::new();
         assert_eq!(unpack.wrap(), Wrap::Repeat);

@@ -21,12 +21,17 @@ mod context;
 pub mod demo;
 mod enums;
 mod error;
+mod framebuffer;
 pub mod original;
 mod sink;
 
 pub use context::{ApiResult, Context, MAX_LIGHTS, MAX_STACK_DEPTH};
 pub use enums::{MatrixMode, Primitive, SuperSamplingMode};
 pub use error::ApiError;
+pub use framebuffer::{
+    block_bytes, decode_texels, DrawJob, FrameBuffer, PixelFormat, PixelType, PixelsMut, Texels,
+    TextureUnpack,
+};
 pub use sink::SceneSink;
 
 // What a program using the API needs, so that `srt-api` is the one crate to import; the rest

@@ -28,17 +28,17 @@
 /// The original C SRT's names that `srt.h` lacks (declared by the headers in include/compat).
 mod compat;
 
-use srt_api::{ApiError, Context, SuperSamplingMode};
-use srt_core::image::{quantize, Image, PngOptions};
+use srt_api::{
+    block_bytes, decode_texels, ApiError, Context, FrameBuffer, PixelFormat, PixelType, PixelsMut,
+    SuperSamplingMode, Texels, TextureUnpack,
+};
 use srt_core::math::{Real, Rgba, Vec3, Vec4};
-use srt_core::render::RenderSettings;
-use srt_core::scene::Scene;
 use srt_core::texture::{Texture, Wrap};
 use srt_window::Window;
 use std::cell::RefCell;
 use std::ffi::{c_char, c_int, c_void, CStr};
 use std::panic::{catch_unwind, AssertUnwindSafe};
-use std::sync::{Arc, Mutex};
+use std::sync::Mutex;
 
 /// The scalar type of every coordinate and colour: `double`, or `float` when the library is
 /// built with the `single` feature (compile C code against that library with `-DSRT_SINGLE`).
@@ -105,20 +105,17 @@ pub const SRT_CLAMP: c_int = 0x812F;
 struct State {
     ctx: Option<Context>,
     /// How `srtTexImage2D` wraps the textures it makes.
-    wrap: Wrap,
+    unpack: TextureUnpack,
     /// The framebuffer (what `srtPaintBuffer` shows and `srtSaveImage` writes).
-    framebuffer: Option<Image>,
-    /// The scene and settings last rendered into the framebuffer.
-    drawn: Option<(Arc<Scene>, RenderSettings)>,
+    framebuffer: FrameBuffer,
     /// An error raised while there was no context.
     orphan_error: Option<ApiError>,
 }
 
 static STATE: Mutex<State> = Mutex::new(State {
     ctx: None,
-    wrap: Wrap::Repeat,
-    framebuffer: None,
-    drawn: None,
+    unpack: TextureUnpack::new(),
+    framebuffer: FrameBuffer::new(),
     orphan_error: None,
 });
 
@@ -137,42 +134,22 @@ impl State {
             }
         }
     }
-
-    /// What [`draw`] must render: the ended scene and settings, or nothing when the
-    /// framebuffer already holds them (and not `force`).
-    fn draw_job(&mut self, force: bool) -> Result<Option<(Arc<Scene>, RenderSettings)>, ApiError> {
-        let ctx = self.ctx.as_mut().ok_or(ApiError::InvalidOperation)?;
-        if ctx.in_scene() {
-            return Err(ApiError::InvalidOperation);
-        }
-        let scene = ctx.scene().cloned().ok_or(ApiError::InvalidOperation)?;
-        let settings = ctx.render_settings();
-        let current = self
-            .drawn
-            .as_ref()
-            .is_some_and(|(s, r)| Arc::ptr_eq(s, &scene) && *r == settings);
-        Ok((!current || force).then_some((scene, settings)))
-    }
 }
 
 /// Renders the ended scene into the framebuffer if it is not there yet (or `force`), holding
 /// the lock only to find the job and to store the image (the render itself runs unlocked, so
 /// other threads' calls are not blocked for its length). Errors are recorded.
 fn draw(force: bool) -> Result<(), ApiError> {
-    let Some((scene, settings)) = try_with_state(|s| match s.draw_job(force) {
-        Ok(job) => Ok(job),
-        Err(e) => {
-            s.record(e);
-            Err(e)
-        }
-    })?
-    else {
+    let job = try_with_state(|s| {
+        let ctx = s.ctx.as_ref().ok_or(ApiError::InvalidOperation);
+        ctx.and_then(|c| s.framebuffer.draw_job(c, force))
+            .inspect_err(|&e| s.record(e))
+    })?;
+    let Some(job) = job else {
         return Ok(());
     };
     let rendered = catch_unwind(AssertUnwindSafe(|| {
-        let render = |observer: srt_window::TileObserver| {
-            srt_core::render::render_with(&scene, &settings, observer).map_err(ApiError::from)
-        };
+        let render = |observer: srt_window::TileObserver| job.render(observer);
         WINDOW.with(|w| match w.borrow_mut().as_mut() {
             Some(window) if window.is_open() => {
                 srt_window::render_showing(window, &|_, _, _| {}, render)
@@ -184,9 +161,8 @@ fn draw(force: bool) -> Result<(), ApiError> {
     try_with_state(|s| match rendered {
         Ok(out) => {
             // Kept only if the context still has this size (another thread may have resized).
-            if s.ctx.as_ref().map(Context::size) == Some((settings.width, settings.height)) {
-                s.framebuffer = Some(out.image);
-                s.drawn = Some((scene, settings));
+            if let Some(c) = s.ctx.as_ref() {
+                s.framebuffer.store(c, job, out.image);
             }
             Ok(())
         }
@@ -298,11 +274,8 @@ pub unsafe extern "C" fn srtCreateWindow(width: c_int, height: c_int, title: *co
         }
         // Room for the frame buffer a render will need (asked first: it is the larger, and
         // asking touches no memory), then the window's buffer.
-        if Vec::<[f32; 4]>::new()
-            .try_reserve_exact(w as usize * h as usize)
-            .is_err()
-        {
-            s.record(ApiError::OutOfMemory);
+        if let Err(e) = FrameBuffer::check_room(w, h) {
+            s.record(e);
             return;
         }
         let Some(window) = Window::try_open(&title, w, h) else {
@@ -317,8 +290,7 @@ pub unsafe extern "C" fn srtCreateWindow(width: c_int, height: c_int, title: *co
             s.record(e);
             return;
         }
-        s.framebuffer = None;
-        s.drawn = None;
+        s.framebuffer.reset();
         WINDOW.with(|cell| *cell.borrow_mut() = Some(window));
     })
 }
@@ -346,24 +318,14 @@ pub extern "C" fn srtWaitClose() {
 /// Fills the framebuffer with the clear colour.
 #[no_mangle]
 pub extern "C" fn srtClear() {
-    with_state(|s| match s.ctx.as_ref() {
-        Some(c) => {
-            let (w, h) = c.size();
-            let clear = c.clear_value();
-            let fill = [
-                clear.x as f32,
-                clear.y as f32,
-                clear.z as f32,
-                clear.w as f32,
-            ];
-            // The old frame is let go first, so that two are never held.
-            s.framebuffer = None;
-            match Image::try_new(w, h, fill) {
-                Some(img) => s.framebuffer = Some(img),
-                None => s.record(ApiError::OutOfMemory),
-            }
+    with_state(|s| {
+        let cleared = match s.ctx.as_ref() {
+            Some(c) => s.framebuffer.clear(c),
+            None => Err(ApiError::InvalidOperation),
+        };
+        if let Err(e) = cleared {
+            s.record(e);
         }
-        None => s.record(ApiError::InvalidOperation),
     })
 }
 
@@ -382,7 +344,7 @@ pub extern "C" fn srtPaintBuffer() {
         let _ = draw(false);
     }
     with_state(|s| {
-        match (&s.framebuffer, s.ctx.is_some()) {
+        match (s.framebuffer.image(), s.ctx.is_some()) {
             (Some(img), _) => WINDOW.with(|w| w.borrow_mut().as_mut().map(|w| w.set_image(img))),
             (None, true) => None,
             (None, false) => {
@@ -428,14 +390,10 @@ pub unsafe extern "C" fn srtSaveImage(path: *const c_char) -> c_int {
             s.record(ApiError::InvalidValue);
             return 0;
         };
-        let Some(img) = s.framebuffer.as_ref() else {
-            s.record(ApiError::InvalidOperation);
-            return 0;
-        };
-        match img.save(&path, PngOptions::default()) {
+        match s.framebuffer.save(&path) {
             Ok(()) => 1,
-            Err(_) => {
-                s.record(ApiError::InvalidValue);
+            Err(e) => {
+                s.record(e);
                 0
             }
         }
@@ -518,75 +476,59 @@ unsafe fn read_pixels(
     pixels: *mut c_void,
 ) {
     let checked = with_state(|s| {
-        let channels: u64 = match format {
-            SRT_RGBA => 4,
-            SRT_RGB => 3,
+        let format = match format {
+            SRT_RGBA => PixelFormat::Rgba,
+            SRT_RGB => PixelFormat::Rgb,
             _ => {
                 s.record(ApiError::InvalidEnum);
                 return None;
             }
         };
-        if kind != SRT_UNSIGNED_BYTE && kind != SRT_FLOAT {
-            s.record(ApiError::InvalidEnum);
-            return None;
-        }
+        let kind = match kind {
+            SRT_UNSIGNED_BYTE => PixelType::UnsignedByte,
+            SRT_FLOAT => PixelType::Float,
+            _ => {
+                s.record(ApiError::InvalidEnum);
+                return None;
+            }
+        };
         if pixels.is_null() || x < 0 || y < 0 || width < 0 || height < 0 {
             s.record(ApiError::InvalidValue);
             return None;
         }
-        let size = if kind == SRT_UNSIGNED_BYTE { 1 } else { 4 };
-        let needed = width as u64 * height as u64 * channels * size;
+        let needed = block_bytes(width as u32, height as u32, format, kind);
         if bufsize.is_some_and(|b| (b as u64) < needed) {
             s.record(ApiError::InvalidOperation);
             return None;
         }
-        Some(channels as usize)
+        Some((format, kind))
     });
-    let Some(channels) = checked else {
+    let Some((format, kind)) = checked else {
         return;
     };
     if has_scene() && draw(false).is_err() {
         return;
     }
     with_state(|s| {
-        let Some(img) = s.framebuffer.as_ref() else {
-            return s.record(ApiError::InvalidOperation);
-        };
-        let (x, y, w, h) = (x as u64, y as u64, width as u64, height as u64);
-        if x + w > img.width() as u64 || y + h > img.height() as u64 {
-            return s.record(ApiError::InvalidValue);
-        }
-        let count = (w * h) as usize * channels;
-        let mut k = 0;
-        // SAFETY: the caller promises room for `count` values of the chosen type (checked
-        // against `bufsize` above when it was given); the two slices are made only for that
-        // type.
-        let (mut bytes, mut floats) = if kind == SRT_UNSIGNED_BYTE {
-            (
-                Some(unsafe { std::slice::from_raw_parts_mut(pixels as *mut u8, count) }),
-                None,
-            )
-        } else {
-            (
-                None,
-                Some(unsafe { std::slice::from_raw_parts_mut(pixels as *mut f32, count) }),
-            )
-        };
-        for row in 0..h {
-            // GL rows count from the bottom; the image's row 0 is the top.
-            let image_row = img.height() as u64 - 1 - (y + row);
-            for col in 0..w {
-                let p = img.pixel((x + col) as u32, image_row as u32);
-                for &v in &p[..channels] {
-                    if let Some(b) = bytes.as_mut() {
-                        b[k] = quantize(v);
-                    }
-                    if let Some(f) = floats.as_mut() {
-                        f[k] = v.clamp(0.0, 1.0);
-                    }
-                    k += 1;
-                }
-            }
+        let (x, y, w, h) = (x as u32, y as u32, width as u32, height as u32);
+        let read = s
+            .framebuffer
+            .block_len(x, y, w, h, format)
+            .and_then(|count| {
+                // SAFETY: the caller promises room for `count` values of the chosen type (checked
+                // against `bufsize` above when it was given); the slice is made only for that type.
+                let out = match kind {
+                    PixelType::UnsignedByte => PixelsMut::Bytes(unsafe {
+                        std::slice::from_raw_parts_mut(pixels as *mut u8, count)
+                    }),
+                    PixelType::Float => PixelsMut::Floats(unsafe {
+                        std::slice::from_raw_parts_mut(pixels as *mut f32, count)
+                    }),
+                };
+                s.framebuffer.read_pixels(x, y, w, h, format, out)
+            });
+        if let Err(e) = read {
+            s.record(e);
         }
     })
 }
@@ -1135,8 +1077,8 @@ pub extern "C" fn srtEnd() {
 #[no_mangle]
 pub extern "C" fn srtTexWrap(mode: c_int) {
     with_state(|s| match mode {
-        SRT_REPEAT => s.wrap = Wrap::Repeat,
-        SRT_CLAMP => s.wrap = Wrap::Clamp,
+        SRT_REPEAT => s.unpack.set_wrap(Wrap::Repeat),
+        SRT_CLAMP => s.unpack.set_wrap(Wrap::Clamp),
         _ => s.record(ApiError::InvalidEnum),
     })
 }
@@ -1158,56 +1100,42 @@ pub unsafe extern "C" fn srtTexImage2D(
     kind: c_int,
     pixels: *const c_void,
 ) -> c_int {
-    let channels = match format {
-        SRT_RGBA => 4,
-        SRT_RGB => 3,
-        _ => 0,
+    let format = match format {
+        SRT_RGBA => Some(PixelFormat::Rgba),
+        SRT_RGB => Some(PixelFormat::Rgb),
+        _ => None,
     };
-    let read = if channels == 0 || (kind != SRT_UNSIGNED_BYTE && kind != SRT_FLOAT) {
-        Err(ApiError::InvalidEnum)
-    } else if pixels.is_null()
-        || width <= 0
-        || height <= 0
-        || (width as u64 * height as u64) > 1 << 28
-    {
-        Err(ApiError::InvalidValue)
-    } else {
-        let texels = width as usize * height as usize;
-        let count = texels * channels;
-        let texel = |c: &[f32]| [c[0], c[1], c[2], if channels == 4 { c[3] } else { 1.0 }];
-        let mut out: Vec<[f32; 4]> = Vec::new();
-        match out.try_reserve_exact(texels) {
-            Err(_) => Err(ApiError::OutOfMemory),
-            Ok(()) => {
-                if kind == SRT_UNSIGNED_BYTE {
-                    // SAFETY: the caller promises `count` bytes.
-                    let bytes = unsafe { std::slice::from_raw_parts(pixels as *const u8, count) };
-                    out.extend(bytes.chunks_exact(channels).map(|b| {
-                        let mut c = [1.0f32; 4];
-                        for (v, &b) in c.iter_mut().zip(b) {
-                            *v = b as f32 / 255.0;
-                        }
-                        texel(&c)
-                    }));
-                } else {
-                    // SAFETY: the caller promises `count` floats.
-                    let floats = unsafe { std::slice::from_raw_parts(pixels as *const f32, count) };
-                    out.extend(floats.chunks_exact(channels).map(texel));
-                }
-                Ok(out)
-            }
+    let read = match format {
+        None => Err(ApiError::InvalidEnum),
+        Some(_) if kind != SRT_UNSIGNED_BYTE && kind != SRT_FLOAT => Err(ApiError::InvalidEnum),
+        Some(_)
+            if pixels.is_null()
+                || width <= 0
+                || height <= 0
+                || (width as u64 * height as u64) > 1 << 28 =>
+        {
+            Err(ApiError::InvalidValue)
+        }
+        Some(format) => {
+            let count = width as usize * height as usize * format.channels();
+            let texels = if kind == SRT_UNSIGNED_BYTE {
+                // SAFETY: the caller promises `count` bytes.
+                Texels::Bytes(unsafe { std::slice::from_raw_parts(pixels as *const u8, count) })
+            } else {
+                // SAFETY: the caller promises `count` floats.
+                Texels::Floats(unsafe { std::slice::from_raw_parts(pixels as *const f32, count) })
+            };
+            decode_texels(format, texels)
         }
     };
     with_state(|s| {
-        let wrap = s.wrap;
+        let unpack = s.unpack;
         let Some(ctx) = s.ctx.as_mut() else {
             s.record(ApiError::InvalidOperation);
             return 0;
         };
         // The texels go into the texture as they are (no second copy).
-        let made = read.and_then(|texels| {
-            Texture::image(width as u32, height as u32, texels, wrap).ok_or(ApiError::InvalidValue)
-        });
+        let made = read.and_then(|texels| unpack.image(width as u32, height as u32, texels));
         match made.and_then(|t| ctx.create_texture(t)) {
             Ok(id) => id as c_int + 1,
             Err(e) => {

@@ -241,3 +241,77 @@ pub fn render_showing(
     window.present();
     Ok(out)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn headless(width: usize, height: usize) -> Window {
+        Window {
+            handle: None,
+            buffer: vec![0; width * height],
+            width,
+            height,
+            why_headless: Some("test".into()),
+        }
+    }
+
+    #[test]
+    fn pixels_pack_as_0rgb_bytes_clamped() {
+        assert_eq!(pack([1.0, 0.5, 0.0, 0.25]), 0x00FF_8000);
+        assert_eq!(pack([2.0, -1.0, 0.2, 1.0]), 0x00FF_0033);
+    }
+
+    #[test]
+    fn a_tile_lands_at_its_place_in_the_buffer() {
+        let mut w = headless(4, 3);
+        let tile = Tile {
+            x: 1,
+            y: 1,
+            width: 2,
+            height: 2,
+            pixels: vec![[1.0, 0.0, 0.0, 1.0]; 4],
+            rays: Default::default(),
+        };
+        copy_tile(&mut w.buffer, w.width, &tile);
+        let red: Vec<usize> = (0..12).filter(|&i| w.buffer[i] == 0xFF_0000).collect();
+        assert_eq!(red, vec![5, 6, 9, 10]);
+        assert_eq!(w.buffer.iter().filter(|&&p| p != 0).count(), 4);
+    }
+
+    #[test]
+    fn an_image_of_another_size_is_clipped_at_the_top_left() {
+        let mut w = headless(2, 2);
+        let mut img = Image::new(3, 1, [0.0, 0.0, 1.0, 1.0]);
+        img.set_pixel(1, 0, [0.0, 1.0, 0.0, 1.0]);
+        w.set_image(&img);
+        assert_eq!(w.buffer, vec![0x0000FF, 0x00FF00, 0, 0]);
+    }
+
+    #[test]
+    fn headless_it_renders_and_keeps_the_image() {
+        let mut ctx = Context::with_size(16, 12).unwrap();
+        crate_demo(&mut ctx);
+        let mut w = headless(16, 12);
+        let tiles = std::sync::atomic::AtomicUsize::new(0);
+        let out = render_into_with(&mut w, &mut ctx, &|_, _, _| {
+            tiles.fetch_add(1, Ordering::Relaxed);
+        })
+        .unwrap();
+        assert!(
+            tiles.load(Ordering::Relaxed) > 0,
+            "the observer saw the tiles"
+        );
+        assert!(!w.is_open());
+        let expect: Vec<u32> = out.image.pixels().iter().map(|&p| pack(p)).collect();
+        assert_eq!(w.buffer, expect);
+        assert!(
+            w.buffer.iter().any(|&p| p != w.buffer[0]),
+            "not one flat colour"
+        );
+    }
+
+    fn crate_demo(ctx: &mut Context) {
+        srt_api::demo::original_demo(ctx).unwrap();
+    }
+}

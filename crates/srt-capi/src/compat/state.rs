@@ -206,7 +206,7 @@ fn reload(s: &mut State, b: &mut ColorBuffer) {
         return;
     }
     b.colors.resize(n, clear);
-    match s.framebuffer.as_ref() {
+    match s.framebuffer.image() {
         Some(img) if (img.width(), img.height()) == (w, h) => {
             for (c, p) in b.colors.iter_mut().zip(img.pixels()) {
                 *c = Color::argb(
@@ -224,13 +224,13 @@ fn reload(s: &mut State, b: &mut ColorBuffer) {
 
 /// Copies the colour buffer into the framebuffer.
 fn store(s: &mut State, b: &ColorBuffer) {
-    if s.framebuffer.is_none() {
+    if s.framebuffer.image().is_none() {
         match Image::try_new(b.width, b.height, [0.0; 4]) {
-            Some(img) => s.framebuffer = Some(img),
+            Some(img) => s.framebuffer.set_image(img),
             None => return s.record(ApiError::OutOfMemory),
         }
     }
-    let Some(fb) = s.framebuffer.as_mut() else {
+    let Some(fb) = s.framebuffer.image_mut() else {
         return;
     };
     if (fb.width(), fb.height()) != (b.width, b.height) {

@@ -28,6 +28,7 @@
 //! ```
 
 pub mod color;
+pub mod color_buffer;
 pub mod matrix;
 pub mod ray;
 pub mod scalar;
@@ -35,6 +36,7 @@ pub mod shapes;
 pub mod vector;
 
 pub use color::Color;
+pub use color_buffer::ColorBuffer;
 pub use matrix::Matrix44;
 pub use ray::{BoxShape, Hit, Ray, Sphere};
 pub use vector::Vector3;

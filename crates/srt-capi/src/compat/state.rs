@@ -5,9 +5,8 @@
 use super::assertion_failed;
 use crate::{srtReal, srtVector3, with_context, with_state, State};
 use crate::{SRT_MODELVIEW, SRT_PROJECTION};
-use srt_api::original::{Color, Vector3};
+use srt_api::original::{Color, ColorBuffer, Vector3};
 use srt_api::ApiError;
-use srt_core::image::Image;
 use srt_core::material::Material;
 use std::ffi::{c_char, c_int};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -168,102 +167,40 @@ pub unsafe extern "C" fn srtCompat_CreateBox(
 
 // ----- the colour buffer --------------------------------------------------------------------
 
-/// The original's colour buffer: `srtColor`s, top row first, that `srtGetPixel` points into.
-/// It mirrors the framebuffer after every call that changes it, and `srtPaintBuffer` copies
-/// it back when pixels were handed out or written.
-struct ColorBuffer {
-    width: u32,
-    height: u32,
-    colors: Vec<Color>,
-    touched: bool,
-}
-
-static COLOR_BUFFER: Mutex<ColorBuffer> = Mutex::new(ColorBuffer {
-    width: 0,
-    height: 0,
-    colors: Vec::new(),
-    touched: false,
-});
+/// The original's colour buffer ([`ColorBuffer`]) that `srtGetPixel` points into.
+static COLOR_BUFFER: Mutex<ColorBuffer> = Mutex::new(ColorBuffer::new());
 
 fn color_buffer() -> std::sync::MutexGuard<'static, ColorBuffer> {
     COLOR_BUFFER.lock().unwrap_or_else(|e| e.into_inner())
 }
 
-/// Refills the colour buffer from the framebuffer (the clear colour where there is none), in
-/// place when the size is unchanged so that pointers stay valid. A buffer whose memory cannot
-/// be had records `SRT_OUT_OF_MEMORY` and leaves the buffer empty.
+/// Refills the colour buffer from the framebuffer (see [`ColorBuffer::reload`]); errors are
+/// recorded.
 fn reload(s: &mut State, b: &mut ColorBuffer) {
     let Some(ctx) = s.ctx.as_ref() else {
         return;
     };
-    let (w, h) = ctx.size();
-    let n = w as usize * h as usize;
-    let clear = Color::from_rgba(ctx.clear_value());
-    if n > b.colors.len() && b.colors.try_reserve_exact(n - b.colors.len()).is_err() {
-        b.colors = Vec::new();
-        (b.width, b.height, b.touched) = (0, 0, false);
-        s.record(ApiError::OutOfMemory);
-        return;
-    }
-    b.colors.resize(n, clear);
-    match s.framebuffer.image() {
-        Some(img) if (img.width(), img.height()) == (w, h) => {
-            for (c, p) in b.colors.iter_mut().zip(img.pixels()) {
-                *c = Color::argb(
-                    p[3] as srtReal,
-                    p[0] as srtReal,
-                    p[1] as srtReal,
-                    p[2] as srtReal,
-                );
-            }
-        }
-        _ => b.colors.fill(clear),
-    }
-    (b.width, b.height, b.touched) = (w, h, false);
-}
-
-/// Copies the colour buffer into the framebuffer.
-fn store(s: &mut State, b: &ColorBuffer) {
-    if s.framebuffer.image().is_none() {
-        match Image::try_new(b.width, b.height, [0.0; 4]) {
-            Some(img) => s.framebuffer.set_image(img),
-            None => return s.record(ApiError::OutOfMemory),
-        }
-    }
-    let Some(fb) = s.framebuffer.image_mut() else {
-        return;
-    };
-    if (fb.width(), fb.height()) != (b.width, b.height) {
-        return;
-    }
-    for (i, c) in b.colors.iter().enumerate() {
-        let (x, y) = (i as u32 % b.width, i as u32 / b.width);
-        fb.set_pixel(x, y, [c.r as f32, c.g as f32, c.b as f32, c.a as f32]);
+    if let Err(e) = b.reload(ctx, &s.framebuffer) {
+        s.record(e);
     }
 }
 
-/// The pixel at (x, y), y counted from the bottom row, in the colour buffer.
+/// The pixel at (x, y), y counted from the bottom row, in the colour buffer; errors are
+/// recorded.
 fn pixel(s: &mut State, x: c_int, y: c_int) -> Option<*mut Color> {
     let Some(ctx) = s.ctx.as_ref() else {
         s.record(ApiError::InvalidOperation);
         return None;
     };
-    let (w, h) = ctx.size();
     let mut b = color_buffer();
-    if (b.width, b.height) != (w, h) {
-        reload(s, &mut b);
-        if (b.width, b.height) != (w, h) {
-            return None; // out of memory, recorded
+    match b.pixel_mut(ctx, &s.framebuffer, x.into(), y.into()) {
+        Ok(c) => Some(c as *mut Color),
+        Err(e) => {
+            drop(b);
+            s.record(e);
+            None
         }
     }
-    if x < 0 || y < 0 || x as u32 >= w || y as u32 >= h {
-        drop(b);
-        s.record(ApiError::InvalidValue);
-        return None;
-    }
-    b.touched = true;
-    let i = (h - 1 - y as u32) as usize * w as usize + x as usize;
-    Some(&mut b.colors[i] as *mut Color)
 }
 
 /// `srtPutPixel`: stores a colour at (x, y), y from the bottom row; it reaches the window at
@@ -328,8 +265,10 @@ pub extern "C" fn srtCompat_DrawScene() {
 pub extern "C" fn srtCompat_PaintBuffer() {
     with_state(|s| {
         let b = color_buffer();
-        if b.touched && s.ctx.is_some() {
-            store(s, &b);
+        if b.is_touched() && s.ctx.is_some() {
+            if let Err(e) = b.store(&mut s.framebuffer) {
+                s.record(e);
+            }
         }
     });
     crate::srtPaintBuffer();

@@ -3,13 +3,14 @@
 //! `srtSaveImage` writes), and the pixel formats it is read in.
 //!
 //! ```
-//! use srt_api::{Context, FrameBuffer, PixelFormat, PixelsMut, Rgba};
+//! use srt_api::{Context, FrameBuffer, PixelFormat, PixelRect, PixelsMut, Rgba};
 //! let mut ctx = Context::with_size(4, 2).unwrap();
 //! ctx.clear_color(Rgba::new(1.0, 0.5, 0.0, 1.0)).unwrap();
 //! let mut fb = FrameBuffer::new();
 //! fb.clear(&ctx).unwrap();
 //! let mut rgb = [0u8; 3];
-//! fb.read_pixels(0, 0, 1, 1, PixelFormat::Rgb, PixelsMut::Bytes(&mut rgb)).unwrap();
+//! let corner = PixelRect { x: 0, y: 0, width: 1, height: 1 };
+//! fb.read_pixels(corner, PixelFormat::Rgb, PixelsMut::Bytes(&mut rgb)).unwrap();
 //! assert_eq!(rgb, [255, 128, 0]);
 //! ```
 
@@ -63,6 +64,20 @@ impl PixelType {
 /// compares its buffer size with).
 pub fn block_bytes(width: u32, height: u32, format: PixelFormat, kind: PixelType) -> u64 {
     u64::from(width) * u64::from(height) * format.channels() as u64 * kind.bytes()
+}
+
+/// A block of pixels: its lower-left corner (`x`, `y`), rows counted from the bottom as in
+/// GL, and its size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PixelRect {
+    /// Left column.
+    pub x: u32,
+    /// Bottom row, counted from the bottom of the image.
+    pub y: u32,
+    /// Width in pixels.
+    pub width: u32,
+    /// Height in pixels.
+    pub height: u32,
 }
 
 /// Where [`FrameBuffer::read_pixels`] writes: bytes (quantized) or floats (clamped to 0..1).
@@ -307,23 +322,21 @@ impl FrameBuffer {
     ///
     /// # Errors
     /// `InvalidOperation` with no image; `InvalidValue` for a block not inside the image.
-    pub fn block_len(
-        &self,
-        x: u32,
-        y: u32,
-        width: u32,
-        height: u32,
-        format: PixelFormat,
-    ) -> ApiResult<usize> {
+    pub fn block_len(&self, rect: PixelRect, format: PixelFormat) -> ApiResult<usize> {
         let img = self.image.as_ref().ok_or(ApiError::InvalidOperation)?;
-        let (x, y, w, h) = (x as u64, y as u64, width as u64, height as u64);
+        let (x, y, w, h) = (
+            rect.x as u64,
+            rect.y as u64,
+            rect.width as u64,
+            rect.height as u64,
+        );
         if x + w > img.width() as u64 || y + h > img.height() as u64 {
             return Err(ApiError::InvalidValue);
         }
         Ok((w * h) as usize * format.channels())
     }
 
-    /// Copies the `width`×`height` block whose lower-left corner is (`x`, `y`) into `out`, as
+    /// Copies the block `rect` into `out`, as
     /// `glReadPixels` does: rows from the bottom up, bytes quantized, floats clamped to 0..1.
     ///
     /// # Errors
@@ -331,14 +344,17 @@ impl FrameBuffer {
     /// the block (nothing is written).
     pub fn read_pixels(
         &self,
-        x: u32,
-        y: u32,
-        width: u32,
-        height: u32,
+        rect: PixelRect,
         format: PixelFormat,
         mut out: PixelsMut<'_>,
     ) -> ApiResult {
-        let count = self.block_len(x, y, width, height, format)?;
+        let count = self.block_len(rect, format)?;
+        let PixelRect {
+            x,
+            y,
+            width,
+            height,
+        } = rect;
         if out.len() < count {
             return Err(ApiError::InvalidOperation);
         }
@@ -369,6 +385,15 @@ impl FrameBuffer {
 mod tests {
     use super::*;
     use crate::{Rgba, Vec3};
+
+    fn rect(x: u32, y: u32, width: u32, height: u32) -> PixelRect {
+        PixelRect {
+            x,
+            y,
+            width,
+            height,
+        }
+    }
 
     fn context(w: u32, h: u32) -> Context {
         let mut ctx = Context::with_size(w, h).unwrap();
@@ -404,18 +429,19 @@ mod tests {
         img.set_pixel(0, 1, [2.0, -1.0, 0.5, 1.0]); // bottom-left, out of range on purpose
         let mut floats = [9.0f32; 4];
         fb.read_pixels(
-            0,
-            0,
-            1,
-            1,
+            rect(0, 0, 1, 1),
             PixelFormat::Rgba,
             PixelsMut::Floats(&mut floats),
         )
         .unwrap();
         assert_eq!(floats, [1.0, 0.0, 0.5, 1.0]);
         let mut bytes = [0u8; 6];
-        fb.read_pixels(0, 0, 2, 1, PixelFormat::Rgb, PixelsMut::Bytes(&mut bytes))
-            .unwrap();
+        fb.read_pixels(
+            rect(0, 0, 2, 1),
+            PixelFormat::Rgb,
+            PixelsMut::Bytes(&mut bytes),
+        )
+        .unwrap();
         assert_eq!(bytes, [255, 0, 128, 64, 128, 255]);
     }
 
@@ -424,7 +450,7 @@ mod tests {
         let mut fb = FrameBuffer::new();
         let mut bytes = [7u8; 16];
         let read = |fb: &FrameBuffer, x, w, out: &mut [u8]| {
-            fb.read_pixels(x, 0, w, 1, PixelFormat::Rgba, PixelsMut::Bytes(out))
+            fb.read_pixels(rect(x, 0, w, 1), PixelFormat::Rgba, PixelsMut::Bytes(out))
         };
         assert_eq!(read(&fb, 0, 1, &mut bytes), Err(ApiError::InvalidOperation));
         fb.clear(&context(2, 2)).unwrap();
@@ -434,7 +460,7 @@ mod tests {
             Err(ApiError::InvalidOperation)
         );
         assert_eq!(bytes, [7; 16], "nothing written on error");
-        assert_eq!(fb.block_len(0, 0, 2, 2, PixelFormat::Rgb), Ok(12));
+        assert_eq!(fb.block_len(rect(0, 0, 2, 2), PixelFormat::Rgb), Ok(12));
         assert_eq!(block_bytes(2, 3, PixelFormat::Rgba, PixelType::Float), 96);
     }
 

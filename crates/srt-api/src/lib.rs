@@ -29,8 +29,8 @@ pub use context::{ApiResult, Context, MAX_LIGHTS, MAX_STACK_DEPTH};
 pub use enums::{MatrixMode, Primitive, SuperSamplingMode};
 pub use error::ApiError;
 pub use framebuffer::{
-    block_bytes, decode_texels, DrawJob, FrameBuffer, PixelFormat, PixelType, PixelsMut, Texels,
-    TextureUnpack,
+    block_bytes, decode_texels, DrawJob, FrameBuffer, PixelFormat, PixelRect, PixelType, PixelsMut,
+    Texels, TextureUnpack,
 };
 pub use sink::SceneSink;
 

@@ -29,8 +29,8 @@
 mod compat;
 
 use srt_api::{
-    block_bytes, decode_texels, ApiError, Context, FrameBuffer, PixelFormat, PixelType, PixelsMut,
-    SuperSamplingMode, Texels, TextureUnpack,
+    block_bytes, decode_texels, ApiError, Context, FrameBuffer, PixelFormat, PixelRect, PixelType,
+    PixelsMut, SuperSamplingMode, Texels, TextureUnpack,
 };
 use srt_core::math::{Real, Rgba, Vec3, Vec4};
 use srt_core::texture::{Texture, Wrap};
@@ -510,23 +510,25 @@ unsafe fn read_pixels(
         return;
     }
     with_state(|s| {
-        let (x, y, w, h) = (x as u32, y as u32, width as u32, height as u32);
-        let read = s
-            .framebuffer
-            .block_len(x, y, w, h, format)
-            .and_then(|count| {
-                // SAFETY: the caller promises room for `count` values of the chosen type (checked
-                // against `bufsize` above when it was given); the slice is made only for that type.
-                let out = match kind {
-                    PixelType::UnsignedByte => PixelsMut::Bytes(unsafe {
-                        std::slice::from_raw_parts_mut(pixels as *mut u8, count)
-                    }),
-                    PixelType::Float => PixelsMut::Floats(unsafe {
-                        std::slice::from_raw_parts_mut(pixels as *mut f32, count)
-                    }),
-                };
-                s.framebuffer.read_pixels(x, y, w, h, format, out)
-            });
+        let rect = PixelRect {
+            x: x as u32,
+            y: y as u32,
+            width: width as u32,
+            height: height as u32,
+        };
+        let read = s.framebuffer.block_len(rect, format).and_then(|count| {
+            // SAFETY: the caller promises room for `count` values of the chosen type (checked
+            // against `bufsize` above when it was given); the slice is made only for that type.
+            let out = match kind {
+                PixelType::UnsignedByte => PixelsMut::Bytes(unsafe {
+                    std::slice::from_raw_parts_mut(pixels as *mut u8, count)
+                }),
+                PixelType::Float => PixelsMut::Floats(unsafe {
+                    std::slice::from_raw_parts_mut(pixels as *mut f32, count)
+                }),
+            };
+            s.framebuffer.read_pixels(rect, format, out)
+        });
         if let Err(e) = read {
             s.record(e);
         }

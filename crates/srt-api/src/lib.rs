@@ -24,7 +24,7 @@ mod error;
 pub mod original;
 mod sink;
 
-pub use context::{ApiResult, Context, MAX_LIGHTS, MAX_STACK_DEPTH};
+pub use context::{ApiResult, Context, MatrixStack, MAX_LIGHTS, MAX_STACK_DEPTH};
 pub use enums::{MatrixMode, Primitive, SuperSamplingMode};
 pub use error::ApiError;
 pub use sink::SceneSink;

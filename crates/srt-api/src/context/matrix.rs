@@ -1,0 +1,362 @@
+//! The matrix stacks (Mesa's `matrix.c`): the matrix calls, the lens and the camera pose.
+
+use super::*;
+
+/// Depth of each matrix stack (Mesa's value for both).
+pub const MAX_STACK_DEPTH: usize = 32;
+
+/// One of GL's matrix stacks, each matrix kept with its inverse: the inverse is computed once,
+/// when a matrix is set, so shapes and vertices placed under it take it as it is.
+///
+/// A singular matrix is allowed on the stack, as in GL (a scale by 0); it has no inverse, and
+/// shapes placed under it are refused.
+///
+/// ```
+/// use srt_api::{ApiError, MatrixStack};
+/// use srt_core::math::{Mat4, Vec3};
+/// let mut s = MatrixStack::new();
+/// s.push().unwrap();
+/// s.set_top(Mat4::from_scale(Vec3::splat(2.0)));
+/// assert_eq!(s.transform().unwrap().inv, Mat4::from_scale(Vec3::splat(0.5)));
+/// s.pop().unwrap();
+/// assert_eq!(s.pop(), Err(ApiError::StackUnderflow));
+/// ```
+#[derive(Clone, Debug)]
+pub struct MatrixStack {
+    /// Bottom first; never empty. Each matrix with its inverse, `None` when it is singular.
+    entries: Vec<(Mat4, Option<Transform>)>,
+}
+
+impl Default for MatrixStack {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl MatrixStack {
+    /// A stack holding the identity.
+    pub fn new() -> Self {
+        Self {
+            entries: vec![(Mat4::IDENTITY, Some(Transform::IDENTITY))],
+        }
+    }
+
+    fn last(&self) -> &(Mat4, Option<Transform>) {
+        self.entries.last().expect("a matrix stack is never empty")
+    }
+
+    /// The top matrix.
+    pub fn top(&self) -> Mat4 {
+        self.last().0
+    }
+
+    /// The top matrix with its inverse, or `None` when it is singular or not finite.
+    pub fn transform(&self) -> Option<Transform> {
+        self.last().1
+    }
+
+    /// Replaces the top matrix (and computes its inverse).
+    pub fn set_top(&mut self, m: Mat4) {
+        *self
+            .entries
+            .last_mut()
+            .expect("a matrix stack is never empty") = (m, Transform::new(m));
+    }
+
+    /// How many matrices the stack holds (1 when nothing is pushed).
+    pub fn depth(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// Pushes a copy of the top.
+    ///
+    /// # Errors
+    /// `StackOverflow` when the stack already holds [`MAX_STACK_DEPTH`] matrices.
+    pub fn push(&mut self) -> ApiResult {
+        if self.entries.len() >= MAX_STACK_DEPTH {
+            return Err(ApiError::StackOverflow);
+        }
+        let top = *self.last();
+        self.entries.push(top);
+        Ok(())
+    }
+
+    /// Pops the top.
+    ///
+    /// # Errors
+    /// `StackUnderflow` when only one matrix is left.
+    pub fn pop(&mut self) -> ApiResult {
+        if self.entries.len() <= 1 {
+            return Err(ApiError::StackUnderflow);
+        }
+        self.entries.pop();
+        Ok(())
+    }
+}
+
+impl Context {
+    fn stack(&mut self) -> &mut MatrixStack {
+        match self.mode {
+            MatrixMode::ModelView => &mut self.modelview,
+            MatrixMode::Projection => &mut self.projection,
+        }
+    }
+
+    /// The stack of a mode.
+    pub fn matrix_stack(&self, mode: MatrixMode) -> &MatrixStack {
+        match mode {
+            MatrixMode::ModelView => &self.modelview,
+            MatrixMode::Projection => &self.projection,
+        }
+    }
+
+    /// The top of a stack.
+    pub fn matrix(&self, mode: MatrixMode) -> Mat4 {
+        self.matrix_stack(mode).top()
+    }
+
+    /// The current matrix mode.
+    pub fn current_matrix_mode(&self) -> MatrixMode {
+        self.mode
+    }
+
+    /// Depth of a stack (1 when nothing is pushed).
+    pub fn stack_depth(&self, mode: MatrixMode) -> usize {
+        self.matrix_stack(mode).depth()
+    }
+
+    /// Chooses the stack that the matrix calls edit.
+    pub fn matrix_mode(&mut self, mode: MatrixMode) -> ApiResult {
+        let r = self.outside_primitive().map(|_| self.mode = mode);
+        self.check(r)
+    }
+
+    /// `matrix_mode` from the C API's code; an unknown code is `InvalidEnum`.
+    pub fn matrix_mode_code(&mut self, code: u32) -> ApiResult {
+        let r = MatrixMode::try_from(code);
+        let mode = self.check(r)?;
+        self.matrix_mode(mode)
+    }
+
+    fn edit_top(&mut self, values: &[Real], f: impl FnOnce(&mut Mat4)) -> ApiResult {
+        let r = self
+            .outside_primitive()
+            .and_then(|_| finite(values))
+            .map(|_| {
+                let stack = self.stack();
+                let mut m = stack.top();
+                f(&mut m);
+                stack.set_top(m);
+            });
+        self.check(r)
+    }
+
+    /// Replaces the current matrix with the identity.
+    pub fn load_identity(&mut self) -> ApiResult {
+        self.edit_top(&[], |m| *m = Mat4::IDENTITY)
+    }
+
+    /// Replaces the current matrix with a column-major one (`m[12..15]` is the translation).
+    pub fn load_matrix(&mut self, m: &[Real; 16]) -> ApiResult {
+        self.edit_top(m, |top| *top = Mat4::from_cols_array(m))
+    }
+
+    /// Multiplies the current matrix by a column-major one: `C = C · M`.
+    pub fn mult_matrix(&mut self, m: &[Real; 16]) -> ApiResult {
+        self.edit_top(m, |top| *top *= Mat4::from_cols_array(m))
+    }
+
+    /// `C = C · T(x, y, z)`.
+    pub fn translate(&mut self, x: Real, y: Real, z: Real) -> ApiResult {
+        self.edit_top(&[x, y, z], |top| {
+            *top *= Mat4::from_translation(Vec3::new(x, y, z))
+        })
+    }
+
+    /// `C = C · R(angle, axis)`, angle in degrees, counter-clockwise looking down the axis
+    /// toward the origin; the axis is normalised, and a zero axis leaves the matrix as it is.
+    pub fn rotate(&mut self, angle_degrees: Real, x: Real, y: Real, z: Real) -> ApiResult {
+        self.edit_top(&[angle_degrees, x, y, z], |top| {
+            let axis = Vec3::new(x, y, z);
+            if axis.length() > 1.0e-4 {
+                *top *= Mat4::from_axis_angle(axis.normalize(), angle_degrees.to_radians());
+            }
+        })
+    }
+
+    /// `C = C · S(x, y, z)`.
+    pub fn scale(&mut self, x: Real, y: Real, z: Real) -> ApiResult {
+        self.edit_top(&[x, y, z], |top| {
+            *top *= Mat4::from_scale(Vec3::new(x, y, z))
+        })
+    }
+
+    /// Pushes a copy of the current matrix.
+    ///
+    /// # Errors
+    /// `StackOverflow` past [`MAX_STACK_DEPTH`]; `InvalidOperation` between `begin` and `end`.
+    pub fn push_matrix(&mut self) -> ApiResult {
+        let r = self.outside_primitive().and_then(|_| self.stack().push());
+        self.check(r)
+    }
+
+    /// Pops the current matrix.
+    ///
+    /// # Errors
+    /// `StackUnderflow` when only one is left; `InvalidOperation` between `begin` and `end`.
+    pub fn pop_matrix(&mut self) -> ApiResult {
+        let r = self.outside_primitive().and_then(|_| self.stack().pop());
+        self.check(r)
+    }
+
+    // ----- lens and camera ----------------------------------------------------------------
+
+    fn set_lens(&mut self, values: &[Real], valid: bool, lens: Lens) -> ApiResult {
+        let r = self
+            .outside_primitive()
+            .and_then(|_| finite(values))
+            .and_then(|_| {
+                if valid {
+                    self.lens = lens;
+                    Ok(())
+                } else {
+                    Err(ApiError::InvalidValue)
+                }
+            });
+        self.check(r)
+    }
+
+    /// A perspective lens with an infinite far plane: vertical field of view in degrees
+    /// (0 < fovy < 180), aspect width/height (> 0), near clipping distance (> 0).
+    pub fn perspective(&mut self, fovy_degrees: Real, aspect: Real, near: Real) -> ApiResult {
+        let ok = fovy_degrees > 0.0 && fovy_degrees < 180.0 && aspect > 0.0 && near > 0.0;
+        self.set_lens(
+            &[fovy_degrees, aspect, near],
+            ok,
+            Lens::Perspective {
+                fovy_degrees,
+                aspect: Some(aspect),
+                near,
+            },
+        )
+    }
+
+    /// A `glFrustum` lens; `InvalidValue` if near or far ≤ 0, left = right, bottom = top or
+    /// near = far.
+    pub fn frustum(
+        &mut self,
+        left: Real,
+        right: Real,
+        bottom: Real,
+        top: Real,
+        near: Real,
+        far: Real,
+    ) -> ApiResult {
+        let ok = near > 0.0 && far > 0.0 && left != right && bottom != top && near != far;
+        self.set_lens(
+            &[left, right, bottom, top, near, far],
+            ok,
+            Lens::Frustum {
+                left,
+                right,
+                bottom,
+                top,
+                near,
+                far,
+            },
+        )
+    }
+
+    /// A `glOrtho` lens (parallel rays); `InvalidValue` if left = right, bottom = top or
+    /// near = far.
+    pub fn ortho(
+        &mut self,
+        left: Real,
+        right: Real,
+        bottom: Real,
+        top: Real,
+        near: Real,
+        far: Real,
+    ) -> ApiResult {
+        let ok = left != right && bottom != top && near != far;
+        self.set_lens(
+            &[left, right, bottom, top, near, far],
+            ok,
+            Lens::Ortho {
+                left,
+                right,
+                bottom,
+                top,
+                near,
+                far,
+            },
+        )
+    }
+
+    /// Sets the camera's pose (the top of the PROJECTION stack, whatever the matrix mode) to
+    /// look from `eye` at `center` with `up` upward: the inverse of `gluLookAt`'s view matrix.
+    /// `InvalidValue` if eye = center or up is parallel to the view direction.
+    pub fn look_at(&mut self, eye: Vec3, center: Vec3, up: Vec3) -> ApiResult {
+        let r = self.outside_primitive().and_then(|_| {
+            finite(&[
+                eye.x, eye.y, eye.z, center.x, center.y, center.z, up.x, up.y, up.z,
+            ])?;
+            let f = (center - eye).normalize_or_zero();
+            let s = f.cross(up.normalize_or_zero());
+            if f == Vec3::ZERO || s.length() < 1.0e-6 {
+                return Err(ApiError::InvalidValue);
+            }
+            let s = s.normalize();
+            let u = s.cross(f);
+            let pose = Mat4::from_cols(
+                s.extend(0.0),
+                u.extend(0.0),
+                (-f).extend(0.0),
+                eye.extend(1.0),
+            );
+            self.projection.set_top(pose);
+            Ok(())
+        });
+        self.check(r)
+    }
+
+    /// The lens.
+    pub fn lens(&self) -> Lens {
+        self.lens
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_matrix_keeps_its_inverse_and_a_singular_one_has_none() {
+        let mut s = MatrixStack::new();
+        let m =
+            Mat4::from_translation(Vec3::new(1.0, 2.0, 3.0)) * Mat4::from_scale(Vec3::splat(4.0));
+        s.set_top(m);
+        let t = s.transform().expect("regular");
+        assert_eq!((t.m, t.inv), (m, m.inverse()));
+        s.push().unwrap();
+        s.set_top(Mat4::from_scale(Vec3::new(1.0, 0.0, 1.0)));
+        assert!(s.transform().is_none());
+        s.pop().unwrap();
+        assert_eq!(
+            s.transform(),
+            Some(t),
+            "the pop brings back the matrix with its inverse"
+        );
+    }
+
+    #[test]
+    fn the_stack_holds_max_stack_depth_matrices() {
+        let mut s = MatrixStack::new();
+        for _ in 1..MAX_STACK_DEPTH {
+            s.push().unwrap();
+        }
+        assert_eq!(s.depth(), MAX_STACK_DEPTH);
+        assert_eq!(s.push(), Err(ApiError::StackOverflow));
+        assert_eq!(s.depth(), MAX_STACK_DEPTH);
+    }
+}

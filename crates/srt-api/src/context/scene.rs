@@ -1,0 +1,160 @@
+//! Scene building: begin and end a scene, the shape calls, render.
+
+use super::*;
+
+impl Context {
+    /// Starts a scene; `InvalidOperation` if one is already begun.
+    pub fn begin_scene(&mut self) -> ApiResult {
+        let r = self.outside_primitive().and_then(|_| {
+            if self.building.is_some() {
+                return Err(ApiError::InvalidOperation);
+            }
+            // No lights yet: the numbered ones join at `end_scene`, `add_light` adds others.
+            self.building = Some(SceneParts {
+                lights: Vec::new(),
+                ..SceneParts::default()
+            });
+            Ok(())
+        });
+        self.check(r)
+    }
+
+    /// Whether a scene is being built.
+    pub fn in_scene(&self) -> bool {
+        self.building.is_some()
+    }
+
+    /// Ends the scene: freezes the shapes with the lights, camera, clear colour and lighting
+    /// state as they are now, and builds the BVH. `InvalidOperation` if no scene was begun.
+    pub fn end_scene(&mut self) -> ApiResult<Arc<Scene>> {
+        let r = self.outside_primitive().and_then(|_| {
+            let mut parts = self.building.take().ok_or(ApiError::InvalidOperation)?;
+            // The enabled numbered lights first, then those added to this scene.
+            let added = std::mem::take(&mut parts.lights);
+            parts.lights = (0..MAX_LIGHTS)
+                .filter(|&i| self.light_enabled[i])
+                .map(|i| self.lights[i])
+                .chain(added)
+                .collect();
+            parts.camera = Camera {
+                pose: self.matrix(MatrixMode::Projection),
+                lens: self.lens,
+            };
+            parts.background = self.clear_color;
+            parts.ambient = self.scene_ambient;
+            parts.lighting = self.lighting;
+            parts.textures = self.textures.clone();
+            // The builder keeps the parts consistent; a refusal would be a bug here.
+            let scene = Arc::new(Scene::new(parts).map_err(|_| ApiError::InvalidOperation)?);
+            self.scene = Some(scene.clone());
+            Ok(scene)
+        });
+        self.check(r)
+    }
+
+    /// The last scene ended.
+    pub fn scene(&self) -> Option<&Arc<Scene>> {
+        self.scene.as_ref()
+    }
+
+    /// Renders the last scene with the current settings. `InvalidOperation` while a scene is
+    /// being built or when none was ended; `InvalidValue` when the camera is singular.
+    pub fn render(&mut self) -> ApiResult<RenderOutput> {
+        self.render_with(&|_, _, _| {})
+    }
+
+    /// [`Context::render`] with a callback for each finished tile (progress, windows).
+    pub fn render_with(
+        &mut self,
+        on_tile: &(dyn Fn(&render::Tile, usize, usize) + Sync),
+    ) -> ApiResult<RenderOutput> {
+        let r = (|| {
+            self.outside_primitive()?;
+            if self.building.is_some() {
+                return Err(ApiError::InvalidOperation);
+            }
+            let scene = self.scene.clone().ok_or(ApiError::InvalidOperation)?;
+            render::render_with(&scene, &self.render_settings(), on_tile).map_err(ApiError::from)
+        })();
+        self.check(r)
+    }
+
+    /// Adds a shape with the current material; `InvalidOperation` outside a scene.
+    pub(super) fn add_shape(
+        &mut self,
+        make: impl FnOnce(&Transform) -> ApiResult<Shape>,
+    ) -> ApiResult {
+        let r = (|| {
+            self.outside_primitive()?;
+            let material = self.material;
+            let mv = self.modelview.transform().ok_or(ApiError::InvalidValue)?;
+            let parts = self.building.as_mut().ok_or(ApiError::InvalidOperation)?;
+            let shape = make(&mv)?;
+            parts.shapes.try_reserve(1)?;
+            parts.shape_materials.try_reserve(1)?;
+            parts.materials.try_reserve(1)?;
+            let m = parts.add_material(material);
+            parts.add_shape(shape, m);
+            Ok(())
+        })();
+        self.check(r)
+    }
+
+    /// A sphere under the current modelview (an ellipsoid under a non-uniform one).
+    pub fn create_sphere(&mut self, center: Vec3, radius: Real) -> ApiResult {
+        self.add_shape(|mv| Ok(Shape::Sphere(Sphere::new(mv, center, radius)?)))
+    }
+
+    /// A planar polygon (3 or more vertices, convex or concave, counter-clockwise front).
+    pub fn create_polygon(&mut self, vertices: &[Vec3]) -> ApiResult {
+        self.add_shape(|mv| Ok(Shape::Polygon(Box::new(Polygon::new(mv, vertices)?))))
+    }
+
+    /// A box with `center` and `half_size`, turned about its centre by `orientation`
+    /// (column-major; `None` for none), placed by the modelview.
+    pub fn create_box(
+        &mut self,
+        center: Vec3,
+        half_size: Vec3,
+        orientation: Option<&[Real; 16]>,
+    ) -> ApiResult {
+        let o = orientation.map_or(Mat4::IDENTITY, Mat4::from_cols_array);
+        if let Some(m) = orientation {
+            let r = finite(m);
+            self.check(r)?;
+        }
+        self.add_shape(|mv| {
+            Ok(Shape::Box(Box::new(OrientedBox::new(
+                mv, center, half_size, o,
+            )?)))
+        })
+    }
+
+    /// An open cone or cylinder from `base` (radius `base_radius`) to `apex` (`apex_radius`).
+    pub fn create_cone(
+        &mut self,
+        base: Vec3,
+        base_radius: Real,
+        apex: Vec3,
+        apex_radius: Real,
+    ) -> ApiResult {
+        self.add_shape(|mv| {
+            Ok(Shape::Cone(Box::new(Cone::new(
+                mv,
+                base,
+                base_radius,
+                apex,
+                apex_radius,
+            )?)))
+        })
+    }
+
+    /// A triangle with optional per-vertex normals and texture coordinates.
+    pub fn create_triangle(
+        &mut self,
+        vertices: [Vec3; 3],
+        attributes: TriangleAttributes,
+    ) -> ApiResult {
+        self.add_shape(|mv| Ok(Shape::Triangle(Triangle::new(mv, vertices, attributes)?)))
+    }
+}

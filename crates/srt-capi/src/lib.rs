@@ -1169,7 +1169,7 @@ pub unsafe extern "C" fn srtTexImage2D(
     } else if pixels.is_null()
         || width <= 0
         || height <= 0
-        || (width as u64 * height as u64) > 1 << 28
+        || (width as u64 * height as u64) > srt_api::core::render::MAX_PIXELS
     {
         Err(ApiError::InvalidValue)
     } else {

@@ -17,7 +17,7 @@ use srt::window::Window;
 use srt_api::{Context, SuperSamplingMode};
 use srt_core::image::{ImageFormat, PngOptions};
 use srt_core::math::{Real, Vec3, Vec4};
-use srt_core::render::{display_aov, Aov, RenderOutput, Tile};
+use srt_core::render::{display_aov, Aov, RenderOutput, Tile, MAX_PIXELS, MAX_SIDE};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -133,9 +133,9 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
         w.parse().map_err(|_| format!("bad width in '{s}'"))?,
         h.parse().map_err(|_| format!("bad height in '{s}'"))?,
     );
-    if w == 0 || h == 0 || w > 1 << 15 || h > 1 << 15 || w as u64 * h as u64 > 1 << 28 {
+    if w == 0 || h == 0 || w > MAX_SIDE || h > MAX_SIDE || w as u64 * h as u64 > MAX_PIXELS {
         return Err(format!(
-            "size {w}x{h} is out of range (1 to 32768 a side, 2^28 pixels in all)"
+            "size {w}x{h} is out of range (1 to {MAX_SIDE} a side, {MAX_PIXELS} pixels in all)"
         ));
     }
     Ok((w, h))

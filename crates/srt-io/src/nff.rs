@@ -71,6 +71,7 @@ use srt_core::camera::{Camera, Lens};
 use srt_core::light::Light;
 use srt_core::material::{Material, SpecularModel};
 use srt_core::math::{Real, Rgba, Vec3};
+use srt_core::render::{MAX_PIXELS, MAX_SIDE};
 use srt_core::shape::TriangleAttributes;
 use std::collections::BTreeSet;
 
@@ -302,10 +303,10 @@ pub fn load_nff(
                 let h = t.keyword("hither", "in the view ('v')")?;
                 let hither = real(&mut t, "the hither (near) distance")?;
                 t.keyword("resolution", "in the view ('v')")?;
-                let w = t.count("the horizontal resolution", 1 << 15)?;
-                let hres = t.count("the vertical resolution", 1 << 15)?;
-                if w == 0 || hres == 0 || w * hres > 1 << 28 {
-                    return Err(t.error_at(&tok, format!("the resolution {w}x{hres} is out of range (not zero, at most 2^28 pixels)")));
+                let w = t.count("the horizontal resolution", MAX_SIDE as usize)?;
+                let hres = t.count("the vertical resolution", MAX_SIDE as usize)?;
+                if w == 0 || hres == 0 || w as u64 * hres as u64 > MAX_PIXELS {
+                    return Err(t.error_at(&tok, format!("the resolution {w}x{hres} is out of range (not zero, at most {MAX_PIXELS} pixels)")));
                 }
                 view = Some(View {
                     v: tok,

@@ -94,6 +94,18 @@ impl MatrixStack {
     }
 }
 
+/// `v` scaled to length 1, for any nonzero finite `v` (as GL normalises any nonzero axis):
+/// one whose squared length underflows or overflows is first divided by its largest
+/// component. `None` for the zero vector.
+fn unit_axis(v: Vec3) -> Option<Vec3> {
+    let len2 = v.length_squared();
+    if len2.is_finite() && len2 >= Real::MIN_POSITIVE {
+        return Some(v.normalize());
+    }
+    let largest = v.abs().max_element();
+    (largest > 0.0 && largest.is_finite()).then(|| (v / largest).normalize())
+}
+
 impl Context {
     fn stack(&mut self) -> &mut MatrixStack {
         match self.mode {
@@ -174,12 +186,12 @@ impl Context {
     }
 
     /// `C = C · R(angle, axis)`, angle in degrees, counter-clockwise looking down the axis
-    /// toward the origin; the axis is normalised, and a zero axis leaves the matrix as it is.
+    /// toward the origin; any nonzero axis is normalised, however short or long (as in GL), and a
+    /// zero axis leaves the matrix as it is.
     pub fn rotate(&mut self, angle_degrees: Real, x: Real, y: Real, z: Real) -> ApiResult {
         self.edit_top(&[angle_degrees, x, y, z], |top| {
-            let axis = Vec3::new(x, y, z);
-            if axis.length() > 1.0e-4 {
-                *top *= Mat4::from_axis_angle(axis.normalize(), angle_degrees.to_radians());
+            if let Some(axis) = unit_axis(Vec3::new(x, y, z)) {
+                *top *= Mat4::from_axis_angle(axis, angle_degrees.to_radians());
             }
         })
     }
@@ -303,7 +315,8 @@ impl Context {
             ])?;
             let f = (center - eye).normalize_or_zero();
             let s = f.cross(up.normalize_or_zero());
-            if f == Vec3::ZERO || s.length() < 1.0e-6 {
+            // Parallel up to rounding: `|s|` is the sine of the angle between two unit vectors.
+            if f == Vec3::ZERO || s.length() <= 8.0 * Real::EPSILON {
                 return Err(ApiError::InvalidValue);
             }
             let s = s.normalize();
@@ -347,6 +360,25 @@ mod tests {
             Some(t),
             "the pop brings back the matrix with its inverse"
         );
+    }
+
+    #[test]
+    fn rotate_normalises_any_nonzero_finite_axis() {
+        let rotated = |x: Real, y: Real, z: Real| {
+            let mut ctx = Context::default();
+            ctx.rotate(90.0, x, y, z).unwrap();
+            ctx.matrix(MatrixMode::ModelView)
+        };
+        let about_z = rotated(0.0, 0.0, 1.0);
+        assert!(about_z.abs_diff_eq(Mat4::from_rotation_z((90.0 as Real).to_radians()), 1e-6));
+        for tiny_or_huge in [1.0e-5, 1.0e-30, Real::MIN_POSITIVE, 1.0e30, Real::MAX] {
+            let m = rotated(0.0, 0.0, tiny_or_huge);
+            assert!(
+                m.abs_diff_eq(about_z, 4.0 * Real::EPSILON),
+                "axis length {tiny_or_huge}: {m}"
+            );
+        }
+        assert_eq!(rotated(0.0, 0.0, 0.0), Mat4::IDENTITY);
     }
 
     #[test]

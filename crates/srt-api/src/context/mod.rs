@@ -103,7 +103,7 @@ impl Context {
     /// A context for images of `width`×`height` pixels, in OpenGL's initial state except that
     /// lighting is on and the scene ambient is 0 (as in the original SRT).
     pub fn with_size(width: u32, height: u32) -> ApiResult<Self> {
-        if width == 0 || height == 0 || width as u64 * height as u64 > 1 << 28 {
+        if width == 0 || height == 0 || width as u64 * height as u64 > render::MAX_PIXELS {
             return Err(ApiError::InvalidValue);
         }
         Ok(Self {

@@ -183,6 +183,12 @@ pub fn render(scene: &Scene, settings: &RenderSettings) -> Result<RenderOutput, 
     render_with(scene, settings, &|_: &Tile, _: usize, _: usize| {})
 }
 
+/// The most pixels an image may have (2^28, a 16384×16384 image): the API, the C API, the
+/// scene files and the CLI all refuse more, and [`render_with`] refuses more with `BadSize`.
+pub const MAX_PIXELS: u64 = 1 << 28;
+/// The longest side that scene files and the CLI accept (2^15 pixels).
+pub const MAX_SIDE: u32 = 1 << 15;
+
 /// Renders the scene, calling `on_tile(tile, done, total)` from the worker threads as each
 /// tile finishes (for progress bars and windows).
 pub fn render_with(
@@ -192,7 +198,7 @@ pub fn render_with(
 ) -> Result<RenderOutput, RenderError> {
     let start = Instant::now();
     let (w, h) = (settings.width, settings.height);
-    if w == 0 || h == 0 || (w as u64 * h as u64) > (1 << 31) {
+    if w == 0 || h == 0 || (w as u64 * h as u64) > MAX_PIXELS {
         return Err(RenderError::BadSize(w, h));
     }
     let rays = scene

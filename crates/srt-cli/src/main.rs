@@ -4,8 +4,10 @@
 //! rendered, the output file included); 3 for a scene file that cannot be read or parsed; 4
 //! when rendering or writing the image fails.
 //!
-//! The steps: options → output decided and checked ([`output`]) → scene built (the view
-//! options applied by [`view`]) → render → write, then `--stats` ([`stats`]).
+//! The steps, one function each: [`parse_options`] (the options and the output decided and
+//! checked by [`output`], the scene file read by [`safety`]) → [`build_scene`] (the view
+//! options applied by [`view`]) → [`render`] → [`write`], then the summary and `--stats`
+//! ([`stats`]).
 
 mod output;
 mod stats;
@@ -15,9 +17,9 @@ use clap::{ArgAction, Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 use srt::window::Window;
 use srt_api::{Context, SuperSamplingMode};
-use srt_core::image::{ImageFormat, PngOptions};
+use srt_core::image::{Image, ImageFormat, PngOptions};
 use srt_core::math::{Real, Vec3, Vec4};
-use srt_core::render::{display_aov, Aov, RenderOutput, Tile};
+use srt_core::render::{display_aov, Aov, RayCounts, RenderOutput, Tile};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -178,84 +180,80 @@ fn vec3(v: [f64; 3]) -> Vec3 {
     Vec3::new(v[0] as Real, v[1] as Real, v[2] as Real)
 }
 
-/// Why the scene could not be built: the command line's fault (exit 2) or the file's (3).
-enum BuildError {
-    Usage(String),
-    Scene(String),
+/// Why `srt` stops before the image is written: the exit code and the message.
+#[derive(Debug, PartialEq)]
+struct Failure {
+    code: u8,
+    message: String,
+}
+
+impl Failure {
+    /// The command line's fault (exit 2).
+    fn usage(message: impl std::fmt::Display) -> Self {
+        Self {
+            code: EXIT_USAGE,
+            message: message.to_string(),
+        }
+    }
+
+    /// The scene file's fault (exit 3).
+    fn scene(message: impl std::fmt::Display) -> Self {
+        Self {
+            code: EXIT_SCENE,
+            message: message.to_string(),
+        }
+    }
+
+    /// Rendering or writing failed (exit 4).
+    fn render(message: impl std::fmt::Display) -> Self {
+        Self {
+            code: EXIT_RENDER,
+            message: message.to_string(),
+        }
+    }
+}
+
+/// A scene file named on the command line, read (by its file policy) but not yet parsed.
+#[derive(Debug)]
+struct SceneFile {
+    path: PathBuf,
+    text: String,
+    policy: srt_io::FilePolicy,
+}
+
+/// What the command line asks for, checked: the scene (`None` for the demo), the options,
+/// and where the image goes in which format.
+#[derive(Debug)]
+struct Plan {
+    scene: Option<SceneFile>,
+    opts: Output,
+    out: PathBuf,
+    format: ImageFormat,
+}
+
+/// How long the scene took: parsing the file, and building (the BVH for a file, all of the
+/// API calls for the demo).
+#[derive(Clone, Copy, Debug)]
+struct BuildTimes {
+    parse: Duration,
+    build: Duration,
 }
 
 fn main() -> ExitCode {
     let cli = Cli::parse();
     safety::remove_temporary_files_on_signals();
-    let (scene, opts) = match cli.command {
-        None => (None, cli.output),
-        Some(Command::Render { scene, output }) => (Some(scene), output),
-    };
-    // 1. Options that cannot work, and the output, before anything is read or rendered.
-    if let Err(e) = check_options(&opts, scene.is_some()) {
-        return fail(EXIT_USAGE, e);
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure { code, message }) => fail(code, message),
     }
-    let (out, format) = match output::decide(opts.output.as_deref(), scene.as_deref()) {
-        Ok(o) => o,
-        Err(e) => return fail(EXIT_USAGE, e),
-    };
-    if let Err(e) = check_format(&opts, format) {
-        return fail(EXIT_USAGE, e);
-    }
-    let policy = scene.as_deref().map(|path| opts.safety.policy(path));
-    let text = match (&scene, &policy) {
-        (Some(path), Some(policy)) => match safety::read_scene(path, policy) {
-            Ok(t) => Some(t),
-            Err(e) => return fail(EXIT_SCENE, e),
-        },
-        _ => None,
-    };
-    if let (Some(path), Some(text), Some(policy)) = (&scene, &text, &policy) {
-        if let Err(e) = output::check_not_an_input(&out, &output::inputs(path, text, policy)) {
-            return fail(EXIT_USAGE, e);
-        }
-    }
-    // 2. The context: settings that the scene's aspect ratio and lens depend on come first.
+}
+
+/// The steps: parse options → build scene → render → write, then the report.
+fn run(cli: Cli) -> Result<(), Failure> {
+    let plan = parse_options(cli)?;
+    let opts = &plan.opts;
     let mut ctx = Context::default();
-    let setup = ctx
-        .threads(opts.threads)
-        .map_err(|e| format!("--threads: {e}"))
-        .and_then(|_| match opts.size {
-            Some((w, h)) => ctx.set_size(w, h).map_err(|e| format!("--size: {e}")),
-            None => Ok(()),
-        })
-        .and_then(|_| {
-            ctx.transparent_background(opts.alpha)
-                .map_err(|e| e.to_string())
-        });
-    if let Err(e) = setup {
-        return fail(EXIT_USAGE, e);
-    }
-    // 3. The scene.
-    let parse_start = Instant::now();
-    let built = match (&scene, &text) {
-        (Some(path), Some(text)) => {
-            let policy = policy.as_ref().expect("a scene file has a policy");
-            build_file(&mut ctx, path, text, policy, &opts)
-        }
-        _ => {
-            // The demo is built by API calls, not parsed: all of its time is "build".
-            let start = Instant::now();
-            srt_api::demo::original_demo(&mut ctx)
-                .map(|_| start.elapsed())
-                .map_err(|e| BuildError::Scene(e.to_string()))
-        }
-    };
-    let built = match built {
-        Ok(d) => d,
-        Err(BuildError::Usage(e)) => return fail(EXIT_USAGE, e),
-        Err(BuildError::Scene(e)) => return fail(EXIT_SCENE, e),
-    };
-    let parse = parse_start.elapsed().saturating_sub(built);
-    if let Err(e) = apply_options(&mut ctx, &opts) {
-        return fail(EXIT_USAGE, e);
-    }
-    // 4. Render.
+    let times = build_scene(&mut ctx, &plan)?;
     let (w, h) = ctx.size();
     let mut window = opts
         .window
@@ -263,44 +261,99 @@ fn main() -> ExitCode {
     if let Some(reason) = window.as_ref().and_then(Window::headless_reason) {
         eprintln!("srt: no window ({reason}); rendering to the file only");
     }
-    let rendered = match render(&mut ctx, window.as_mut(), opts.quiet) {
-        Ok(r) => r,
-        Err(srt_api::ApiError::OutOfMemory) => {
-            let bytes = srt_core::image::Image::bytes_for(w, h);
-            return fail(
-                EXIT_RENDER,
-                format!(
-                    "rendering failed: out of memory for the {w}x{h} frame buffer ({bytes} bytes)"
-                ),
-            );
-        }
-        Err(e) => return fail(EXIT_RENDER, format!("rendering failed: {e}")),
-    };
-    // 5. Write.
-    if let Err(e) = write(&rendered, ctx.render_settings().aov, &out, format, &opts) {
-        return fail(EXIT_RENDER, format!("cannot write {}: {e}", out.display()));
-    }
+    let RenderOutput {
+        image,
+        rays,
+        elapsed,
+    } = render(&mut ctx, window.as_mut(), opts.quiet)?;
+    write(image, ctx.render_settings().aov, &plan)?;
     safety::output_written();
     if !opts.quiet {
-        let secs = rendered.elapsed.as_secs_f64();
-        let rays = rendered.rays.total();
-        eprintln!(
-            "srt: wrote {} ({w}x{h}): parse {:.3} s, build {:.3} s, render {secs:.3} s, {rays} rays ({:.2} Mrays/s)",
-            std::path::absolute(&out).unwrap_or_else(|_| out.clone()).display(),
-            parse.as_secs_f64(),
-            built.as_secs_f64(),
-            rays as f64 / secs.max(1e-9) / 1e6
-        );
+        eprintln!("{}", summary(&plan.out, (w, h), times, elapsed, rays));
     }
     if opts.stats {
         if let Some(scene) = ctx.scene() {
-            eprintln!("{}", stats::gather(scene, rendered.rays, w, h));
+            eprintln!("{}", stats::gather(scene, rays, w, h));
         }
     }
     if let Some(win) = window.as_mut() {
         win.wait_close();
     }
-    ExitCode::SUCCESS
+    Ok(())
+}
+
+/// Step 1: the options that cannot work and the output are refused before anything is read
+/// or rendered; then the scene file is read and the output checked against its inputs.
+fn parse_options(cli: Cli) -> Result<Plan, Failure> {
+    let (scene, opts) = match cli.command {
+        None => (None, cli.output),
+        Some(Command::Render { scene, output }) => (Some(scene), output),
+    };
+    check_options(&opts, scene.is_some()).map_err(Failure::usage)?;
+    let (out, format) =
+        output::decide(opts.output.as_deref(), scene.as_deref()).map_err(Failure::usage)?;
+    check_format(&opts, format).map_err(Failure::usage)?;
+    let scene = match scene {
+        None => None,
+        Some(path) => {
+            let policy = opts.safety.policy(&path);
+            let text = safety::read_scene(&path, &policy).map_err(Failure::scene)?;
+            output::check_not_an_input(&out, &output::inputs(&path, &text, &policy))
+                .map_err(Failure::usage)?;
+            Some(SceneFile { path, text, policy })
+        }
+    };
+    Ok(Plan {
+        scene,
+        opts,
+        out,
+        format,
+    })
+}
+
+/// Step 2: the settings that the scene's aspect ratio and lens depend on, the scene (the
+/// file through the view overrides, or the demo), then the render options.
+fn build_scene(ctx: &mut Context, plan: &Plan) -> Result<BuildTimes, Failure> {
+    let opts = &plan.opts;
+    ctx.threads(opts.threads)
+        .map_err(|e| Failure::usage(format!("--threads: {e}")))?;
+    if let Some((w, h)) = opts.size {
+        ctx.set_size(w, h)
+            .map_err(|e| Failure::usage(format!("--size: {e}")))?;
+    }
+    ctx.transparent_background(opts.alpha)
+        .map_err(Failure::usage)?;
+    let start = Instant::now();
+    let build = match &plan.scene {
+        Some(file) => build_file(ctx, file, opts)?,
+        None => {
+            // The demo is built by API calls, not parsed: all of its time is "build".
+            srt_api::demo::original_demo(ctx).map_err(Failure::scene)?;
+            start.elapsed()
+        }
+    };
+    let parse = start.elapsed().saturating_sub(build);
+    apply_options(ctx, opts).map_err(Failure::usage)?;
+    Ok(BuildTimes { parse, build })
+}
+
+/// The line after a render: where the image went and how long each step took.
+fn summary(
+    out: &Path,
+    (w, h): (u32, u32),
+    times: BuildTimes,
+    elapsed: Duration,
+    rays: RayCounts,
+) -> String {
+    let secs = elapsed.as_secs_f64();
+    let rays = rays.total();
+    format!(
+        "srt: wrote {} ({w}x{h}): parse {:.3} s, build {:.3} s, render {secs:.3} s, {rays} rays ({:.2} Mrays/s)",
+        std::path::absolute(out).unwrap_or_else(|_| out.to_path_buf()).display(),
+        times.parse.as_secs_f64(),
+        times.build.as_secs_f64(),
+        rays as f64 / secs.max(1e-9) / 1e6
+    )
 }
 
 /// Options that make no sense together or for this kind of scene (never silently ignored).
@@ -349,13 +402,8 @@ fn check_format(o: &Output, format: ImageFormat) -> Result<(), String> {
 }
 
 /// Loads a scene file through the view overrides; returns the time the BVH build took.
-fn build_file(
-    ctx: &mut Context,
-    path: &Path,
-    text: &str,
-    policy: &srt_io::FilePolicy,
-    o: &Output,
-) -> Result<Duration, BuildError> {
+fn build_file(ctx: &mut Context, file: &SceneFile, o: &Output) -> Result<Duration, Failure> {
+    let SceneFile { path, text, policy } = file;
     let name = path.display().to_string();
     let view = view::ViewOverrides {
         size: o.size,
@@ -367,7 +415,7 @@ fn build_file(
     let loaded = match srt_io::detect_format(text) {
         Some(srt_io::Format::Nff) => {
             if !o.light.is_empty() || o.smooth.is_some() {
-                return Err(BuildError::Usage(format!(
+                return Err(Failure::usage(format!(
                     "--light and --smooth are for OBJ files; {name} is NFF, which has its own lights ('l') and normals ('pp')"
                 )));
             }
@@ -384,26 +432,25 @@ fn build_file(
             srt_io::load_obj_with(path, text, options, policy, &mut sink)
         }
         None => {
-            return Err(BuildError::Scene(format!(
+            return Err(Failure::scene(format!(
                 "{name}: not a scene file SRT knows (NFF or Wavefront OBJ)"
             )))
         }
     };
     if let Some(problem) = sink.problem.take() {
-        return Err(BuildError::Usage(problem));
+        return Err(Failure::usage(problem));
     }
-    let report = loaded.map_err(|e| BuildError::Scene(e.to_string()))?;
+    let report = loaded.map_err(Failure::scene)?;
     for w in &report.warnings {
         eprintln!("srt: {w}");
     }
     // Shapes the API refused (degenerate ones) were reported as warnings just above.
     ctx.get_error();
     if !o.light.is_empty() {
-        add_lights(ctx, &o.light).map_err(BuildError::Usage)?;
+        add_lights(ctx, &o.light).map_err(Failure::usage)?;
     }
     let bvh = Instant::now();
-    ctx.end_scene()
-        .map_err(|e| BuildError::Scene(e.to_string()))?;
+    ctx.end_scene().map_err(Failure::scene)?;
     Ok(bvh.elapsed())
 }
 
@@ -431,26 +478,24 @@ fn add_lights(ctx: &mut Context, lights: &[[f64; 3]]) -> Result<(), String> {
     r.map_err(|e| format!("--light: {e}"))
 }
 
-/// Writes the image in the decided format: debug channels as raw values in float formats
-/// (depth as one channel in PFM) and as display colours otherwise.
-fn write(
-    rendered: &RenderOutput,
-    aov: Option<Aov>,
-    out: &Path,
-    format: ImageFormat,
-    o: &Output,
-) -> std::io::Result<()> {
+/// Step 4: writes the image in the decided format: debug channels as raw values in float
+/// formats (depth as one channel in PFM) and as display colours, converted in place,
+/// otherwise.
+fn write(image: Image, aov: Option<Aov>, plan: &Plan) -> Result<(), Failure> {
     let options = PngOptions {
-        alpha: o.alpha,
-        srgb: o.srgb,
+        alpha: plan.opts.alpha,
+        srgb: plan.opts.srgb,
     };
-    match aov {
-        Some(Aov::Depth) if format == ImageFormat::Pfm => rendered.image.write_pfm_channel(out, 0),
-        Some(aov) if !format.is_float() => display_aov(&rendered.image, aov).save(out, options),
-        _ => rendered.image.save(out, options),
-    }
+    let out = plan.out.as_path();
+    let written = match aov {
+        Some(Aov::Depth) if plan.format == ImageFormat::Pfm => image.write_pfm_channel(out, 0),
+        Some(aov) if !plan.format.is_float() => display_aov(image, aov).save(out, options),
+        _ => image.save(out, options),
+    };
+    written.map_err(|e| Failure::render(format!("cannot write {}: {e}", out.display())))
 }
 
+/// The render options (depth, super sampling, debug channel), applied after the scene.
 fn apply_options(ctx: &mut Context, o: &Output) -> Result<(), String> {
     if let Some(d) = o.depth {
         ctx.max_depth(d).map_err(|e| format!("--depth: {e}"))?;
@@ -463,7 +508,7 @@ fn apply_options(ctx: &mut Context, o: &Output) -> Result<(), String> {
     let mode = match (o.jitter, o.adaptive) {
         (true, _) => Some(SuperSamplingMode::Jittered { seed: o.seed }),
         (false, Some(t)) => Some(SuperSamplingMode::Adaptive {
-            threshold: t as srt_core::math::Real,
+            threshold: t as Real,
         }),
         (false, None) => None,
     };
@@ -485,12 +530,13 @@ fn apply_options(ctx: &mut Context, o: &Output) -> Result<(), String> {
     Ok(())
 }
 
-/// Renders with a progress bar on a terminal, plain lines otherwise, nothing when quiet.
+/// Step 3: renders with a progress bar on a terminal, plain lines otherwise, nothing when
+/// quiet.
 fn render(
     ctx: &mut Context,
     window: Option<&mut Window>,
     quiet: bool,
-) -> Result<RenderOutput, srt_api::ApiError> {
+) -> Result<RenderOutput, Failure> {
     let terminal = std::io::stderr().is_terminal();
     let bar = (!quiet && terminal).then(|| {
         let bar = ProgressBar::new(1);
@@ -525,7 +571,16 @@ fn render(
     if let Some(b) = bar {
         b.finish_and_clear();
     }
-    out
+    out.map_err(|e| match e {
+        srt_api::ApiError::OutOfMemory => {
+            let (w, h) = ctx.size();
+            let bytes = Image::bytes_for(w, h);
+            Failure::render(format!(
+                "rendering failed: out of memory for the {w}x{h} frame buffer ({bytes} bytes)"
+            ))
+        }
+        e => Failure::render(format!("rendering failed: {e}")),
+    })
 }
 
 #[cfg(test)]
@@ -543,6 +598,166 @@ mod tests {
             "more pixels than a context takes"
         );
         assert!(parse_fov("0").is_err() && parse_fov("180").is_err() && parse_fov("60").is_ok());
+    }
+
+    const SCENE: &str = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 40 30\nb 0 0 0.5\nl 3 3 5\nf 1 0 0 0.8 0.2 20 0 1\ns 0 0 0 1\n";
+
+    /// A fresh folder for one test.
+    fn scratch(name: &str) -> PathBuf {
+        let dir = std::env::temp_dir().join(format!("srt-main-{}-{name}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&dir);
+        std::fs::create_dir_all(&dir).unwrap();
+        dir
+    }
+
+    /// `parse_options` of `srt ARGS…`.
+    fn plan(args: &[&str]) -> Result<Plan, Failure> {
+        let args = std::iter::once("srt").chain(args.iter().copied());
+        parse_options(Cli::try_parse_from(args).unwrap())
+    }
+
+    /// A scene file `name` holding `text` in `dir`, as a string for the command line.
+    fn scene_file(dir: &Path, name: &str, text: &str) -> String {
+        let path = dir.join(name);
+        std::fs::write(&path, text).unwrap();
+        path.to_str().unwrap().to_string()
+    }
+
+    #[test]
+    fn parse_options_refuses_the_command_line_before_reading_the_scene() {
+        let err = plan(&["--eye", "1,2,3"]).unwrap_err();
+        assert_eq!(err.code, EXIT_USAGE);
+        assert!(
+            err.message.contains("--eye applies to scene files"),
+            "{err:?}"
+        );
+        // A bad output is refused before the (missing) scene is read: exit 2, not 3.
+        let missing = "/no-such-dir-srt/scene.nff";
+        assert_eq!(
+            plan(&["render", missing, "-o", "x.tiff"]).unwrap_err().code,
+            EXIT_USAGE
+        );
+        let dir = scratch("parse");
+        let out = dir.join("out.png");
+        let out = out.to_str().unwrap();
+        let err = plan(&["render", missing, "-o", out]).unwrap_err();
+        assert_eq!(err.code, EXIT_SCENE);
+        assert!(err.message.contains("scene.nff"), "{err:?}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn parse_options_reads_the_scene_and_decides_the_output() {
+        let dir = scratch("read");
+        let scene = scene_file(&dir, "ball.nff", SCENE);
+        let out = dir.join("ball.pfm");
+        let p = plan(&["render", &scene, "-o", out.to_str().unwrap()]).unwrap();
+        assert_eq!(
+            (p.out.as_path(), p.format),
+            (out.as_path(), ImageFormat::Pfm)
+        );
+        assert_eq!(p.scene.as_ref().map(|f| f.text.as_str()), Some(SCENE));
+        // The demo has no scene file.
+        assert!(plan(&["-o", out.to_str().unwrap()])
+            .unwrap()
+            .scene
+            .is_none());
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn build_scene_applies_the_options_and_blames_the_right_side() {
+        let dir = scratch("build");
+        let scene = scene_file(&dir, "ball.nff", SCENE);
+        let out = dir.join("ball.png");
+        let out = out.to_str().unwrap();
+        let mut ctx = Context::default();
+        let p = plan(&["render", &scene, "-o", out, "--size", "20x10", "--ss", "3"]).unwrap();
+        build_scene(&mut ctx, &p).unwrap();
+        assert_eq!(
+            ctx.size(),
+            (20, 10),
+            "--size replaces the file's resolution"
+        );
+        assert_eq!(ctx.scene().map(|s| s.shapes().len()), Some(1));
+        assert!(
+            ctx.render_settings().sampling != Default::default(),
+            "--ss applied"
+        );
+        // --light is an OBJ option: the command line's fault.
+        let p = plan(&["render", &scene, "-o", out, "--light", "1,2,3"]).unwrap();
+        let err = build_scene(&mut Context::default(), &p).unwrap_err();
+        assert_eq!(err.code, EXIT_USAGE);
+        assert!(
+            err.message.contains("--light and --smooth are for OBJ"),
+            "{err:?}"
+        );
+        // A file that is no scene: the file's fault.
+        let junk = scene_file(&dir, "junk.txt", "hello\n");
+        let p = plan(&["render", &junk, "-o", out]).unwrap();
+        let err = build_scene(&mut Context::default(), &p).unwrap_err();
+        assert_eq!(err.code, EXIT_SCENE);
+        assert!(err.message.contains("not a scene file"), "{err:?}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn render_and_write_a_depth_channel_as_raw_values_and_as_grey() {
+        let dir = scratch("write");
+        let scene = scene_file(&dir, "ball.nff", SCENE);
+        for name in ["depth.pfm", "depth.png"] {
+            let out = dir.join(name);
+            let args = ["render", &scene, "-o", out.to_str().unwrap()];
+            let p = plan(&[&args[..], &["--size", "16x12", "--aov", "depth", "--quiet"]].concat())
+                .unwrap();
+            let mut ctx = Context::default();
+            build_scene(&mut ctx, &p).unwrap();
+            let rendered = render(&mut ctx, None, true).unwrap();
+            assert_eq!((rendered.image.width(), rendered.image.height()), (16, 12));
+            write(rendered.image, ctx.render_settings().aov, &p).unwrap();
+        }
+        // PFM: one channel (Pf) of raw eye-space depth.
+        let pfm = std::fs::read(dir.join("depth.pfm")).unwrap();
+        assert!(pfm.starts_with(b"Pf\n16 12\n-1.0\n"));
+        assert_eq!(pfm.len(), b"Pf\n16 12\n-1.0\n".len() + 16 * 12 * 4);
+        // PNG: display grey, the nearest hit white and the background (the corners) black.
+        let decoder = png::Decoder::new(std::io::BufReader::new(
+            std::fs::File::open(dir.join("depth.png")).unwrap(),
+        ));
+        let mut reader = decoder.read_info().unwrap();
+        let mut buf = vec![0; reader.output_buffer_size().unwrap()];
+        let info = reader.next_frame(&mut buf).unwrap();
+        let reds: Vec<u8> = buf[..info.buffer_size()]
+            .iter()
+            .step_by(3)
+            .copied()
+            .collect();
+        assert_eq!(reds.len(), 16 * 12);
+        assert_eq!((reds[0], reds.iter().max().copied()), (0, Some(255)));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn the_summary_names_the_file_the_size_and_the_rays() {
+        let times = BuildTimes {
+            parse: Duration::from_millis(20),
+            build: Duration::from_millis(5),
+        };
+        let rays = RayCounts {
+            primary: 1_000_000,
+            ..RayCounts::default()
+        };
+        let line = summary(
+            Path::new("/tmp/a.png"),
+            (8, 4),
+            times,
+            Duration::from_secs(2),
+            rays,
+        );
+        assert_eq!(
+            line,
+            "srt: wrote /tmp/a.png (8x4): parse 0.020 s, build 0.005 s, render 2.000 s, 1000000 rays (0.50 Mrays/s)"
+        );
     }
 
     #[test]

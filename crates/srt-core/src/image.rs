@@ -120,6 +120,11 @@ impl Image {
         &self.pixels
     }
 
+    /// All pixels, mutable, row by row from the top (for conversions in place).
+    pub fn pixels_mut(&mut self) -> &mut [[f32; 4]] {
+        &mut self.pixels
+    }
+
     /// The pixel at column `x`, row `y` (row 0 at the top).
     pub fn pixel(&self, x: u32, y: u32) -> [f32; 4] {
         self.pixels[y as usize * self.width as usize + x as usize]

@@ -104,6 +104,41 @@ pub struct World {
 
 const LEAF_SIZE: usize = 4;
 
+/// The most nodes a traversal holds at once. A median split halves the shapes at each level
+/// and a leaf holds up to [`LEAF_SIZE`], so the leaves of a tree over at most 2^32 shapes
+/// (ids are `u32`) are at most 30 levels below the root; a depth-first walk that pops a node
+/// and pushes its two children holds at most one deferred sibling a level plus two: 32.
+const STACK_DEPTH: usize = 32;
+
+/// The traversal's stack of node indices: a fixed array on the call stack, so a cast
+/// allocates nothing.
+struct NodeStack {
+    nodes: [u32; STACK_DEPTH],
+    len: usize,
+}
+
+impl NodeStack {
+    /// A stack holding the root.
+    fn new() -> Self {
+        Self {
+            nodes: [0; STACK_DEPTH],
+            len: 1,
+        }
+    }
+
+    fn pop(&mut self) -> Option<u32> {
+        self.len = self.len.checked_sub(1)?;
+        Some(self.nodes[self.len])
+    }
+
+    /// Pushes `first`, then `second` (popped first).
+    fn push_pair(&mut self, first: u32, second: u32) {
+        self.nodes[self.len] = first;
+        self.nodes[self.len + 1] = second;
+        self.len += 2;
+    }
+}
+
 impl World {
     /// Builds the tree over `shapes` (O(n log n)); a shape's id is its index.
     pub fn new(shapes: Vec<Shape2>) -> Self {
@@ -194,7 +229,7 @@ impl World {
         }
         let inv = ray.dir.recip();
         let flat = ray.dir.cmpeq(DVec2::ZERO);
-        let mut stack = vec![0u32];
+        let mut stack = NodeStack::new();
         while let Some(n) = stack.pop() {
             let node = &self.nodes[n as usize];
             if Self::box_entry(node, ray.origin, inv, flat, t_max).is_none() {
@@ -214,9 +249,9 @@ impl World {
                 let tb = Self::box_entry(&self.nodes[b as usize], ray.origin, inv, flat, t_max);
                 // Push the farther first so the nearer is visited first.
                 if ta.unwrap_or(f64::INFINITY) <= tb.unwrap_or(f64::INFINITY) {
-                    stack.extend([b, a]);
+                    stack.push_pair(b, a);
                 } else {
-                    stack.extend([a, b]);
+                    stack.push_pair(a, b);
                 }
             }
         }
@@ -341,6 +376,44 @@ mod tests {
             nearest,
             world.cast_closest(&ray, f64::INFINITY).unwrap().1.t
         );
+    }
+
+    /// The deepest leaf's level (the root is level 0).
+    fn leaf_depth(world: &World) -> usize {
+        let mut deepest = 0;
+        let mut stack = vec![(0usize, 0usize)];
+        while let Some((n, level)) = stack.pop() {
+            let node = world.nodes[n];
+            if node.count == 0 && world.nodes.len() > 1 {
+                let a = node.first as usize;
+                stack.extend([(a, level + 1), (a + 1, level + 1)]);
+            } else {
+                deepest = deepest.max(level);
+            }
+        }
+        deepest
+    }
+
+    #[test]
+    fn the_tree_is_as_shallow_as_the_fixed_stack_assumes() {
+        // The median split: ceil(log2(n / LEAF_SIZE)) levels, whatever the shapes' layout
+        // (here all on one spot, which a split by position could not separate).
+        for n in [1usize, 4, 5, 1000, 4096, 4097] {
+            let shapes = vec![Shape2::Circle(Circle::new(v(0.0, 0.0), 1.0).unwrap()); n];
+            let world = World::new(shapes);
+            let bound = (n.div_ceil(LEAF_SIZE) as f64).log2().ceil() as usize;
+            assert_eq!(leaf_depth(&world), bound, "{n} shapes");
+            // And every shape is still found through the fixed stack.
+            let mut seen = 0;
+            let ray = Ray2::new(v(-5.0, 0.0), v(1.0, 0.0));
+            world.cast_all(&ray, f64::INFINITY, |_, _| {
+                seen += 1;
+                Control::Continue
+            });
+            assert_eq!(seen, n);
+        }
+        // 2^32 shapes would be 30 levels: within the stack's 32 with the two children pushed.
+        assert!((1u64 << 32).div_ceil(LEAF_SIZE as u64).ilog2() as usize + 2 <= STACK_DEPTH);
     }
 
     #[test]

@@ -34,22 +34,6 @@ impl Transform {
         inv.is_finite().then_some(Self { m, inv })
     }
 
-    /// `self * other`: `other` acts first.
-    pub fn then_apply(&self, other: &Transform) -> Transform {
-        Transform {
-            m: self.m * other.m,
-            inv: other.inv * self.inv,
-        }
-    }
-
-    /// The inverse transform (swaps the two matrices).
-    pub fn inverse(&self) -> Transform {
-        Transform {
-            m: self.inv,
-            inv: self.m,
-        }
-    }
-
     /// Transforms a point (w = 1).
     #[inline]
     pub fn point(&self, p: Vec3) -> Vec3 {

@@ -63,10 +63,10 @@ pub enum Aov {
     Id,
 }
 
-/// Maps a raw AOV image to displayable colours: depth to grey over the visible range (the
-/// nearest hit white, the farthest 0.2, no hit black), normals to `n / 2 + 1/2`, ids to
-/// distinct hashed colours.
-pub fn display_aov(image: &Image, aov: Aov) -> Image {
+/// Maps a raw AOV image to displayable colours, in place (no second image): depth to grey over
+/// the visible range (the nearest hit white, the farthest 0.2, no hit black), normals to
+/// `n / 2 + 1/2`, ids to distinct hashed colours.
+pub fn display_aov(mut image: Image, aov: Aov) -> Image {
     let (near, far) = image
         .pixels()
         .iter()
@@ -76,32 +76,27 @@ pub fn display_aov(image: &Image, aov: Aov) -> Image {
             (lo.min(d), hi.max(d))
         });
     let range = far - near;
-    let mut out = image.clone();
-    for y in 0..image.height() {
-        for x in 0..image.width() {
-            let p = image.pixel(x, y);
-            let v = match aov {
-                Aov::Depth if p[0].is_finite() => {
-                    let g = if range > 0.0 {
-                        1.0 - 0.8 * (p[0] - near) / range
-                    } else {
-                        1.0
-                    };
-                    [g, g, g, 1.0]
-                }
-                Aov::Depth => [0.0, 0.0, 0.0, 1.0],
-                Aov::Normal => [p[0] * 0.5 + 0.5, p[1] * 0.5 + 0.5, p[2] * 0.5 + 0.5, 1.0],
-                Aov::Id if p[0] == 0.0 => [0.0, 0.0, 0.0, 1.0],
-                Aov::Id => {
-                    let h = hash3(0, p[0] as u64, 0);
-                    let c = |k: u32| ((h >> (8 * k)) & 0xff) as f32 / 255.0 * 0.8 + 0.2;
-                    [c(0), c(1), c(2), 1.0]
-                }
-            };
-            out.set_pixel(x, y, v);
-        }
+    for p in image.pixels_mut() {
+        *p = match aov {
+            Aov::Depth if p[0].is_finite() => {
+                let g = if range > 0.0 {
+                    1.0 - 0.8 * (p[0] - near) / range
+                } else {
+                    1.0
+                };
+                [g, g, g, 1.0]
+            }
+            Aov::Depth => [0.0, 0.0, 0.0, 1.0],
+            Aov::Normal => [p[0] * 0.5 + 0.5, p[1] * 0.5 + 0.5, p[2] * 0.5 + 0.5, 1.0],
+            Aov::Id if p[0] == 0.0 => [0.0, 0.0, 0.0, 1.0],
+            Aov::Id => {
+                let h = hash3(0, p[0] as u64, 0);
+                let c = |k: u32| ((h >> (8 * k)) & 0xff) as f32 / 255.0 * 0.8 + 0.2;
+                [c(0), c(1), c(2), 1.0]
+            }
+        };
     }
-    out
+    image
 }
 
 impl Default for RenderSettings {
@@ -414,7 +409,7 @@ mod tests {
         for (x, d) in [100.0, 105.0, 110.0, f32::INFINITY].into_iter().enumerate() {
             depth.set_pixel(x as u32, 0, [d, d, d, 1.0]);
         }
-        let shown = display_aov(&depth, Aov::Depth);
+        let shown = display_aov(depth, Aov::Depth);
         let grey: Vec<f32> = (0..4).map(|x| shown.pixel(x, 0)[0]).collect();
         for (g, want) in grey.iter().zip([1.0, 0.6, 0.2, 0.0]) {
             assert!((g - want).abs() < 1e-6, "{grey:?}");

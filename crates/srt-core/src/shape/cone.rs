@@ -1,4 +1,4 @@
-use super::{count_in, InvalidShape, SurfacePoint};
+use super::{count_in, nearest_in, InvalidShape, SurfacePoint};
 use crate::math::{Aabb, Mat4, Ray, Real, Transform, Vec2, Vec3, Vec4};
 
 /// An open truncated cone (a cylinder when both radii are equal) between a base and an apex
@@ -101,14 +101,7 @@ impl Cone {
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<Real> {
         let (roots, l) = self.roots(ray);
-        let (a, b) = Self::on_side(roots, &l)?;
-        if a > t_min && a < t_max {
-            Some(a)
-        } else if b > t_min && b < t_max {
-            Some(b)
-        } else {
-            None
-        }
+        nearest_in(Self::on_side(roots, &l), t_min, t_max)
     }
 
     /// Crossings of the surface in `(t_min, t_max)`: 0, 1 or 2.

@@ -144,7 +144,7 @@ pub(crate) fn quadratic_roots(a: Real, h: Real, c: Real, disc: Real) -> Option<(
     Some(if t0 <= t1 { (t0, t1) } else { (t1, t0) })
 }
 
-/// Counts how many of two roots lie in `(t_min, t_max)`.
+/// Counts how many of two parameters (roots, or entry and exit) lie in `(t_min, t_max)`.
 #[inline]
 pub(crate) fn count_in(roots: Option<(Real, Real)>, t_min: Real, t_max: Real) -> u32 {
     match roots {
@@ -153,7 +153,8 @@ pub(crate) fn count_in(roots: Option<(Real, Real)>, t_min: Real, t_max: Real) ->
     }
 }
 
-/// The nearest of two ascending roots in `(t_min, t_max)`.
+/// The nearest of two ascending parameters in `(t_min, t_max)`: a quadratic's roots, or a
+/// box's entry and exit (a `NaN` second root never matches).
 #[inline]
 pub(crate) fn nearest_in(roots: Option<(Real, Real)>, t_min: Real, t_max: Real) -> Option<Real> {
     let (a, b) = roots?;

@@ -1,4 +1,4 @@
-use super::{InvalidShape, SurfacePoint};
+use super::{count_in, nearest_in, InvalidShape, SurfacePoint};
 use crate::math::{Aabb, Mat4, Ray, Real, Transform, Vec2, Vec3};
 
 /// A box given by its centre and half extents, turned by an orientation matrix about its centre
@@ -50,23 +50,13 @@ impl OrientedBox {
     /// The nearest hit in `(t_min, t_max)`: the entry face, or the exit face from inside.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<Real> {
-        let (enter, exit) = self.slabs(ray)?;
-        if enter > t_min && enter < t_max {
-            Some(enter)
-        } else if exit > t_min && exit < t_max {
-            Some(exit)
-        } else {
-            None
-        }
+        nearest_in(self.slabs(ray), t_min, t_max)
     }
 
     /// Crossings of the surface in `(t_min, t_max)`: 0, 1 or 2.
     #[inline]
     pub fn crossings(&self, ray: &Ray, t_min: Real, t_max: Real) -> u32 {
-        match self.slabs(ray) {
-            None => 0,
-            Some((a, b)) => u32::from(a > t_min && a < t_max) + u32::from(b > t_min && b < t_max),
-        }
+        count_in(self.slabs(ray), t_min, t_max)
     }
 
     /// The surface at `t`: the face is the axis on which the object-space point is largest;

@@ -23,7 +23,7 @@ use glam::DVec2;
 ///
 /// These choices are exact, so they do not change when the scene is moved or scaled exactly
 /// (by a power of two). "Faces most" compares angles, which a non-uniform scale changes: see
-/// [`RayCast2::cast_transformed`].
+/// [`RayCast2::cast_transformed`](crate::RayCast2::cast_transformed).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Polygon {
     vertices: Vec<DVec2>,
@@ -42,7 +42,7 @@ impl Polygon {
     /// A polygon through `vertices`. Fails for fewer than 3, non-finite ones, coordinates
     /// outside the supported range ([`crate::in_range`]), a zero-length edge or zero area
     /// (relative to the polygon's size: 1e-12 of its extent, squared for area), or crossing
-    /// edges (checked up to [`SIMPLICITY_CHECK_LIMIT`] vertices, exactly).
+    /// edges (checked up to 4096 vertices, `SIMPLICITY_CHECK_LIMIT`, exactly).
     pub fn new(vertices: &[DVec2]) -> Result<Self, ShapeError> {
         let n = vertices.len();
         if n < 3 {

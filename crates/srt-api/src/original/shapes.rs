@@ -37,7 +37,7 @@ pub fn tri_centroid(v0: &Vector3, v1: &Vector3, v2: &Vector3) -> Vector3 {
     Vector3::from_vec3((v0.to_vec3() + v1.to_vec3() + v2.to_vec3()) * ONE_THIRD)
 }
 
-/// `srtPoly_Centroid`: the area-weighted centroid of the fan of triangles from v[0]. A polygon
+/// `srtPoly_Centroid`: the area-weighted centroid of the fan of triangles from `v[0]`. A polygon
 /// of zero area (where the original divided by zero) gives the mean of its vertices; no
 /// vertices give the origin.
 pub fn poly_centroid(v: &[Vector3]) -> Vector3 {

@@ -5,7 +5,7 @@ use crate::math::{Aabb, Ray, Real, Vec3};
 /// with `u32` links: an interior node's children are `first` and `first + 1`; a leaf holds
 /// `count > 0` primitives at `indices[first..first + count]`.
 ///
-/// Building is O(n log n): each level bins centroids into [`BINS`] buckets and partitions in
+/// Building is O(n log n): each level bins centroids into 12 buckets (`BINS`) and partitions in
 /// place. Traversal visits the nearer child first and shrinks `t_max` as hits are found.
 #[derive(Clone, Debug, Default)]
 pub struct Bvh {

@@ -21,14 +21,7 @@ fn run(exe: &Path, args: &[&Path]) -> String {
         .env("LD_LIBRARY_PATH", lib_dir())
         .output()
         .unwrap();
-    assert!(
-        out.status.success(),
-        "{} failed:\n{}{}",
-        exe.display(),
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
+    common::stdout_of_success(exe, out)
 }
 
 #[test]

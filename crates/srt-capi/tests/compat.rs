@@ -7,7 +7,7 @@
 
 mod common;
 
-use common::{cc, compile, include_dir, lib_dir, precision_flags};
+use common::{cc, compile, include_dir, lib_dir, on_path, precision_flags, Killed};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -65,15 +65,7 @@ fn run(exe: &Path, envs: &[(&str, &Path)]) -> String {
         }
         std::thread::sleep(Duration::from_millis(20));
     }
-    let out = child.wait_with_output().unwrap();
-    assert!(
-        out.status.success(),
-        "{} failed:\n{}{}",
-        exe.display(),
-        String::from_utf8_lossy(&out.stdout),
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
+    common::stdout_of_success(exe, child.wait_with_output().unwrap())
 }
 
 #[test]
@@ -441,26 +433,13 @@ fn every_symbol_of_the_compat_module_is_declared_by_a_compat_header() {
     );
 }
 
-fn on_path(program: &str) -> bool {
-    std::env::var_os("PATH")
-        .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(program).is_file()))
-}
-
-/// Kills the child when dropped, so that a failing test leaves no process behind.
-struct Killed(std::process::Child);
-
-impl Drop for Killed {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
-}
-
 #[test]
 fn with_a_window_the_sdl_loop_runs_until_esc_is_pressed() {
     for tool in ["Xvfb", "xdotool"] {
         if !on_path(tool) {
-            eprintln!("skipping the compat window test: {tool} is not installed (apt-get install xvfb xdotool)");
+            common::skipped(&format!(
+                "the compat window test ({tool} is not installed: apt-get install xvfb xdotool)"
+            ));
             return;
         }
     }
@@ -471,30 +450,7 @@ fn with_a_window_the_sdl_loop_runs_until_esc_is_pressed() {
         "c99",
         &exe,
     );
-    let display = format!(":{}", 250 + std::process::id() % 200);
-    let xvfb = Command::new("Xvfb")
-        .args([
-            display.as_str(),
-            "-screen",
-            "0",
-            "1024x768x24",
-            "-nolisten",
-            "tcp",
-        ])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
-    let _xvfb = Killed(xvfb);
-    let socket = PathBuf::from(format!("/tmp/.X11-unix/X{}", &display[1..]));
-    let start = Instant::now();
-    while !socket.exists() {
-        assert!(
-            start.elapsed() < Duration::from_secs(20),
-            "Xvfb did not start"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    let (display, _xvfb) = common::start_xvfb(250 + std::process::id() % 200);
     let demo = Command::new(&exe)
         .env("DISPLAY", &display)
         .env_remove("SRT_HEADLESS")

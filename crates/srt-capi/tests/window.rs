@@ -4,26 +4,11 @@
 
 mod common;
 
-use common::{build, lib_dir, Link};
+use common::{build, lib_dir, on_path, Killed, Link};
 use std::io::{BufRead, BufReader};
 use std::path::PathBuf;
-use std::process::{Child, Command, Stdio};
-use std::time::{Duration, Instant};
-
-fn on_path(program: &str) -> bool {
-    std::env::var_os("PATH")
-        .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(program).is_file()))
-}
-
-/// Kills the child when dropped, so a failing test leaves no Xvfb behind.
-struct Killed(Child);
-
-impl Drop for Killed {
-    fn drop(&mut self) {
-        let _ = self.0.kill();
-        let _ = self.0.wait();
-    }
-}
+use std::process::{Command, Stdio};
+use std::time::Duration;
 
 /// An XWD screenshot as (width, height, 0xRRGGBB pixels).
 fn parse_xwd(bytes: &[u8]) -> (usize, usize, Vec<u32>) {
@@ -66,39 +51,13 @@ fn parse_xwd(bytes: &[u8]) -> (usize, usize, Vec<u32>) {
 fn demo_window_shows_the_rendered_image() {
     for tool in ["Xvfb", "xwd"] {
         if !on_path(tool) {
-            // Written to the terminal directly: the test harness would hide an eprintln.
-            use std::io::Write;
-            let _ = writeln!(
-                std::io::stderr(),
-                "skipped: the window test ({tool} is not installed: apt-get install xvfb x11-apps)"
-            );
+            common::skipped(&format!(
+                "the window test ({tool} is not installed: apt-get install xvfb x11-apps)"
+            ));
             return;
         }
     }
-    let display = format!(":{}", 50 + std::process::id() % 200);
-    let xvfb = Command::new("Xvfb")
-        .args([
-            display.as_str(),
-            "-screen",
-            "0",
-            "1024x768x24",
-            "-nolisten",
-            "tcp",
-        ])
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
-    let _xvfb = Killed(xvfb);
-    let socket = PathBuf::from(format!("/tmp/.X11-unix/X{}", &display[1..]));
-    let start = Instant::now();
-    while !socket.exists() {
-        assert!(
-            start.elapsed() < Duration::from_secs(20),
-            "Xvfb did not start"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
+    let (display, _xvfb) = common::start_xvfb(50 + std::process::id() % 200);
 
     let png_path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("window/demo-window.png");
     let demo = Command::new(build("demo", Link::Shared, &common::out_dir("window")))

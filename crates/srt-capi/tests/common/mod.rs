@@ -143,3 +143,71 @@ pub fn compile(sources: &[PathBuf], includes: &[PathBuf], std: &str, exe: &Path)
         String::from_utf8_lossy(&out.stderr)
     );
 }
+
+/// The stdout of a finished program, failing the test (with its stdout and stderr) unless it
+/// exited successfully.
+pub fn stdout_of_success(exe: &Path, out: std::process::Output) -> String {
+    assert!(
+        out.status.success(),
+        "{} failed:\n{}{}",
+        exe.display(),
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
+/// Whether `program` is an executable file on PATH.
+pub fn on_path(program: &str) -> bool {
+    std::env::var_os("PATH")
+        .is_some_and(|p| std::env::split_paths(&p).any(|d| d.join(program).is_file()))
+}
+
+/// Says on the terminal that a test skipped and why (the test harness would hide an
+/// `eprintln!` of a passing test).
+pub fn skipped(why: &str) {
+    use std::io::Write;
+    let _ = writeln!(std::io::stderr(), "skipped: {why}");
+}
+
+/// Kills the child when dropped, so that a failing test leaves no process behind.
+pub struct Killed(pub std::process::Child);
+
+impl Drop for Killed {
+    fn drop(&mut self) {
+        let _ = self.0.kill();
+        let _ = self.0.wait();
+    }
+}
+
+/// Starts a throwaway X server on display `:number` and waits (20 s at most) for its socket;
+/// returns the display name and the server, which is killed when dropped.
+pub fn start_xvfb(number: u32) -> (String, Killed) {
+    use std::process::Stdio;
+    use std::time::{Duration, Instant};
+    let display = format!(":{number}");
+    let xvfb = Command::new("Xvfb")
+        .args([
+            display.as_str(),
+            "-screen",
+            "0",
+            "1024x768x24",
+            "-nolisten",
+            "tcp",
+        ])
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let server = Killed(xvfb);
+    let socket = PathBuf::from(format!("/tmp/.X11-unix/X{number}"));
+    let start = Instant::now();
+    while !socket.exists() {
+        assert!(
+            start.elapsed() < Duration::from_secs(20),
+            "Xvfb did not start"
+        );
+        std::thread::sleep(Duration::from_millis(50));
+    }
+    (display, server)
+}

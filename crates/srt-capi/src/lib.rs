@@ -282,6 +282,13 @@ pub unsafe extern "C" fn srtCreateWindow(width: c_int, height: c_int, title: *co
             s.record(ApiError::OutOfMemory);
             return;
         };
+        // No display and SRT_HEADLESS are the user's choice; a display that refused the
+        // window is worth a line, since the program goes on without one.
+        if let Some(reason) = window.headless_reason() {
+            if std::env::var_os("SRT_HEADLESS").is_none() && reason.starts_with("cannot open") {
+                eprintln!("srt: srtCreateWindow: {reason}; going on headless");
+            }
+        }
         let made = match s.ctx.as_mut() {
             Some(c) => c.set_size(w, h),
             None => Context::with_size(w, h).map(|c| s.ctx = Some(c)),

@@ -450,13 +450,14 @@ fn with_a_window_the_sdl_loop_runs_until_esc_is_pressed() {
         "c99",
         &exe,
     );
-    let (display, _xvfb) = common::start_xvfb(250 + std::process::id() % 200);
+    let (display, _xvfb) = common::start_xvfb();
     let demo = Command::new(&exe)
         .env("DISPLAY", &display)
         .env_remove("SRT_HEADLESS")
         .env_remove("SRT_SAVE_ON_QUIT")
         .env("LD_LIBRARY_PATH", lib_dir())
         .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
         .spawn()
         .unwrap();
     let mut demo = Killed(demo);
@@ -472,6 +473,11 @@ fn with_a_window_the_sdl_loop_runs_until_esc_is_pressed() {
         .status
         .success()
     {
+        if let Some(status) = demo.0.try_wait().unwrap() {
+            let mut err = String::new();
+            std::io::Read::read_to_string(&mut demo.0.stderr.take().unwrap(), &mut err).unwrap();
+            panic!("the program ended ({status}) before its window appeared:\n{err}");
+        }
         assert!(
             start.elapsed() < Duration::from_secs(30),
             "no SRT window appeared"

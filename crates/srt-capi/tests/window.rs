@@ -57,7 +57,7 @@ fn demo_window_shows_the_rendered_image() {
             return;
         }
     }
-    let (display, _xvfb) = common::start_xvfb(50 + std::process::id() % 200);
+    let (display, _xvfb) = common::start_xvfb();
 
     let png_path = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("window/demo-window.png");
     let demo = Command::new(build("demo", Link::Shared, &common::out_dir("window")))

@@ -133,11 +133,10 @@ impl Window {
     /// Shows the buffer and handles input.
     pub fn present(&mut self) {
         if let Some(h) = self.handle.as_mut() {
-            if h.update_with_buffer(&self.buffer, self.width, self.height)
-                .is_err()
-            {
+            if let Err(e) = h.update_with_buffer(&self.buffer, self.width, self.height) {
+                eprintln!("srt: the window went away ({e}); going on without it");
                 self.handle = None;
-                self.why_headless = Some("the window went away".into());
+                self.why_headless = Some(format!("the window went away: {e}"));
             }
         }
     }

@@ -180,34 +180,45 @@ impl Drop for Killed {
     }
 }
 
-/// Starts a throwaway X server on display `:number` and waits (20 s at most) for its socket;
-/// returns the display name and the server, which is killed when dropped.
-pub fn start_xvfb(number: u32) -> (String, Killed) {
+/// Starts a throwaway X server on a free display that the server picks itself (`-displayfd`)
+/// and waits (20 s at most) until it says it is ready for clients; returns the display name
+/// and the server, which is killed when dropped.
+///
+/// Letting Xvfb choose keeps a test off a display that another server holds, and off the
+/// socket file a killed server left behind (which exists before a new server on that number
+/// listens, so waiting for the file alone let a client connect too early and fail).
+pub fn start_xvfb() -> (String, Killed) {
+    use std::io::BufRead;
     use std::process::Stdio;
-    use std::time::{Duration, Instant};
-    let display = format!(":{number}");
-    let xvfb = Command::new("Xvfb")
+    use std::time::Duration;
+    let mut xvfb = Command::new("Xvfb")
         .args([
-            display.as_str(),
+            "-displayfd",
+            "1",
             "-screen",
             "0",
             "1024x768x24",
             "-nolisten",
             "tcp",
         ])
-        .stdout(Stdio::null())
+        .stdout(Stdio::piped())
         .stderr(Stdio::null())
         .spawn()
         .unwrap();
+    let stdout = xvfb.stdout.take().unwrap();
     let server = Killed(xvfb);
-    let socket = PathBuf::from(format!("/tmp/.X11-unix/X{number}"));
-    let start = Instant::now();
-    while !socket.exists() {
-        assert!(
-            start.elapsed() < Duration::from_secs(20),
-            "Xvfb did not start"
-        );
-        std::thread::sleep(Duration::from_millis(50));
-    }
-    (display, server)
+    let (sender, receiver) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let mut line = String::new();
+        let _ = std::io::BufReader::new(stdout).read_line(&mut line);
+        let _ = sender.send(line);
+    });
+    let line = receiver
+        .recv_timeout(Duration::from_secs(20))
+        .expect("Xvfb did not say it was ready within 20 s");
+    let number: u32 = line
+        .trim()
+        .parse()
+        .unwrap_or_else(|_| panic!("Xvfb ended or printed no display number: {line:?}"));
+    (format!(":{number}"), server)
 }

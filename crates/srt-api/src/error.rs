@@ -22,6 +22,10 @@ pub enum ApiError {
     /// Memory could not be had.
     #[error("out of memory")]
     OutOfMemory,
+    /// A shape's input was degenerate; the reason says what and, where one is at fault,
+    /// which vertex. OpenGL would say `INVALID_VALUE`, and [`ApiError::code`] does.
+    #[error("{0}")]
+    InvalidShape(srt_core::shape::InvalidShape),
 }
 
 impl ApiError {
@@ -29,7 +33,7 @@ impl ApiError {
     pub fn code(self) -> u32 {
         match self {
             ApiError::InvalidEnum => 0x0500,
-            ApiError::InvalidValue => 0x0501,
+            ApiError::InvalidValue | ApiError::InvalidShape(_) => 0x0501,
             ApiError::InvalidOperation => 0x0502,
             ApiError::StackOverflow => 0x0503,
             ApiError::StackUnderflow => 0x0504,
@@ -45,8 +49,9 @@ impl From<std::collections::TryReserveError> for ApiError {
 }
 
 impl From<srt_core::shape::InvalidShape> for ApiError {
-    fn from(_: srt_core::shape::InvalidShape) -> Self {
-        ApiError::InvalidValue
+    /// Keeps the reason: [`ApiError::InvalidShape`].
+    fn from(e: srt_core::shape::InvalidShape) -> Self {
+        ApiError::InvalidShape(e)
     }
 }
 

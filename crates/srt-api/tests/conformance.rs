@@ -1,6 +1,6 @@
 //! SPEC.md §8's conformance vectors and the API's error model.
 
-use srt_api::{ApiError, Context, MatrixMode, Primitive, MAX_STACK_DEPTH};
+use srt_api::{ApiError, ApiResult, Context, MatrixMode, Primitive, MAX_STACK_DEPTH};
 use srt_core::math::Ray;
 use srt_core::math::{Mat4, Real, Rgba, Vec3, Vec4};
 use srt_core::render::Tracer;
@@ -181,23 +181,52 @@ fn shapes_outside_a_scene_and_nesting_are_invalid_operations() {
     ctx.begin_scene().unwrap();
     assert_eq!(ctx.begin_scene(), Err(ApiError::InvalidOperation));
     assert_eq!(ctx.render().err(), Some(ApiError::InvalidOperation));
-    // Degenerate shapes are InvalidValue and are not added.
+    // The first error stays until it is read, as in GL.
+    assert_eq!(ctx.get_error(), Some(ApiError::InvalidOperation));
+    // Degenerate shapes are INVALID_VALUE, say why (and which vertex), and are not added.
+    let reason = |r: ApiResult| -> String {
+        let e = r.expect_err("a degenerate shape was accepted");
+        assert_eq!(e.code(), 0x0501, "{e:?}");
+        e.to_string()
+    };
     assert_eq!(
-        ctx.create_sphere(Vec3::ZERO, 0.0),
-        Err(ApiError::InvalidValue)
+        reason(ctx.create_sphere(Vec3::ZERO, 0.0)),
+        "sphere radius must be positive and finite"
     );
     assert_eq!(
-        ctx.create_polygon(&[Vec3::ZERO, Vec3::X]),
-        Err(ApiError::InvalidValue)
+        reason(ctx.create_polygon(&[Vec3::ZERO, Vec3::X])),
+        "a polygon needs at least 3 vertices"
     );
     assert_eq!(
-        ctx.create_polygon(&[Vec3::ZERO, Vec3::X, Vec3::X * 2.0]),
-        Err(ApiError::InvalidValue)
+        reason(ctx.create_polygon(&[Vec3::ZERO, Vec3::X, Vec3::X * 2.0])),
+        "polygon has zero area (collinear or repeated vertices)"
     );
     assert_eq!(
-        ctx.create_box(Vec3::ZERO, Vec3::new(1.0, 0.0, 1.0), None),
-        Err(ApiError::InvalidValue)
+        reason(ctx.create_polygon(&[Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::splat(Real::NAN)])),
+        "polygon vertices must be finite (vertex 3)"
     );
+    assert_eq!(
+        reason(ctx.create_polygon(&[
+            Vec3::ZERO,
+            Vec3::new(2.0, 0.0, 0.0),
+            Vec3::new(2.0, 2.0, 0.0),
+            Vec3::new(1.0, 3.0, 1.0),
+            Vec3::new(0.0, 2.0, 0.0)
+        ])),
+        "polygon is not planar"
+    );
+    assert_eq!(
+        reason(ctx.create_box(Vec3::ZERO, Vec3::new(1.0, 0.0, 1.0), None)),
+        "box half size must be positive and finite"
+    );
+    let flat = [
+        1.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 0.0, 1.0,
+    ];
+    assert_eq!(
+        reason(ctx.create_box(Vec3::ZERO, Vec3::ONE, Some(&flat))),
+        "box orientation matrix is singular"
+    );
+    assert_eq!(ctx.get_error().map(ApiError::code), Some(0x0501));
     // Inside begin/end, matrix calls are invalid, material calls are allowed.
     ctx.begin(Primitive::Triangles).unwrap();
     assert_eq!(

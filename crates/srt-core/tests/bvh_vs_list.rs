@@ -66,7 +66,7 @@ fn shape() -> impl Strategy<Value = Option<Shape>> {
                     &id,
                     c,
                     a.abs() + Vec3::splat(0.05),
-                    Mat4::from_rotation_y(angle),
+                    &Transform::new(Mat4::from_rotation_y(angle)).unwrap(),
                 )
                 .ok()
                 .map(|b| Shape::Box(Box::new(b))),
@@ -125,7 +125,7 @@ fn unit_cube(centre: Vec3) -> Shape {
         &Transform::IDENTITY,
         centre,
         Vec3::splat(0.5),
-        Mat4::IDENTITY,
+        &Transform::IDENTITY,
     );
     Shape::Box(Box::new(b.expect("a unit cube is valid")))
 }

@@ -438,62 +438,77 @@ pub fn load_nff(
         .map_err(api)?;
     }
     report.lights = lights.len();
-    let skipped = |t: &Tokens, tok: &Token, what: &str, report: &mut LoadReport| {
-        report.warnings.push(Warning {
-            loc: t.loc(tok),
-            message: format!("degenerate {what} skipped"),
-        });
-    };
+    let skipped =
+        |t: &Tokens, tok: &Token, what: &str, why: Option<ApiError>, report: &mut LoadReport| {
+            let why = why.map_or("no triangle could be made of it".to_owned(), |e| {
+                e.to_string()
+            });
+            report.warnings.push(Warning {
+                loc: t.loc(tok),
+                message: format!("degenerate {what} skipped: {why}"),
+            });
+        };
     for e in &entities {
         match e {
             Entity::Fill(m) => sink.set_material(*m).map_err(api)?,
             Entity::Sphere(tok, c, r) => match sink.create_sphere(*c, *r) {
                 Ok(()) => report.shapes += 1,
-                Err(_) => skipped(&t, tok, "sphere", &mut report),
+                Err(e) => skipped(&t, tok, "sphere", Some(e), &mut report),
             },
             Entity::Cone(tok, b, br, a, ar) => match sink.create_cone(*b, *br, *a, *ar) {
                 Ok(()) => report.shapes += 1,
-                Err(_) => skipped(&t, tok, "cone", &mut report),
+                Err(e) => skipped(&t, tok, "cone", Some(e), &mut report),
             },
             Entity::Polygon(tok, vs) => {
                 // Large polygons become triangles: a ray then tests a few triangles found by
                 // the BVH instead of every vertex of the face.
-                if vs.len() <= LARGE_POLYGON && sink.create_polygon(vs).is_ok() {
+                let whole = (vs.len() <= LARGE_POLYGON).then(|| sink.create_polygon(vs));
+                if let Some(Ok(())) = whole {
                     report.shapes += 1;
                 } else {
-                    // Not planar enough (or degenerate): triangles from ear clipping.
+                    // Not planar enough (or degenerate): triangles from ear clipping. The
+                    // polygon's own reason is the one told when no triangle can be made.
+                    let mut why = whole.and_then(Result::err);
                     let tris = ear_clip(vs);
                     let made = tris
                         .iter()
                         .filter(|tri| {
-                            sink.create_triangle(tri.map(|i| vs[i]), TriangleAttributes::default())
-                                .is_ok()
+                            let r = sink
+                                .create_triangle(tri.map(|i| vs[i]), TriangleAttributes::default());
+                            if let Err(e) = r {
+                                why.get_or_insert(e);
+                            }
+                            r.is_ok()
                         })
                         .count();
                     if made == 0 {
-                        skipped(&t, tok, "polygon", &mut report);
+                        skipped(&t, tok, "polygon", why, &mut report);
                     }
                     report.shapes += made;
                 }
             }
             Entity::Patch(tok, vs, ns) => {
                 let mut made = 0;
+                let mut why = None;
                 for k in 1..vs.len().saturating_sub(1) {
                     let idx = [0, k, k + 1];
                     let attributes = TriangleAttributes {
                         normals: Some(idx.map(|i| ns[i])),
                         uvs: None,
                     };
-                    let ok = sink
+                    // Unusable normals fall back to a flat triangle.
+                    let r = sink
                         .create_triangle(idx.map(|i| vs[i]), attributes.clone())
-                        .is_ok()
-                        || sink
-                            .create_triangle(idx.map(|i| vs[i]), TriangleAttributes::default())
-                            .is_ok();
-                    made += usize::from(ok);
+                        .or_else(|_| {
+                            sink.create_triangle(idx.map(|i| vs[i]), TriangleAttributes::default())
+                        });
+                    if let Err(e) = r {
+                        why.get_or_insert(e);
+                    }
+                    made += usize::from(r.is_ok());
                 }
                 if made == 0 {
-                    skipped(&t, tok, "patch", &mut report);
+                    skipped(&t, tok, "patch", why, &mut report);
                 }
                 report.shapes += made;
             }

@@ -5,7 +5,9 @@ use srt_core::material::{Material, SpecularModel};
 use srt_core::math::{Mat4, Real, Rgba, Transform, Vec2, Vec3, Vec4};
 use srt_core::render::{self, Aov, RenderOutput, RenderSettings, Sampling};
 use srt_core::scene::{Scene, SceneParts};
-use srt_core::shape::{Cone, OrientedBox, Polygon, Shape, Sphere, Triangle, TriangleAttributes};
+use srt_core::shape::{
+    Cone, InvalidShape, OrientedBox, Polygon, Shape, Sphere, Triangle, TriangleAttributes,
+};
 use srt_core::texture::{Texture, Wrap};
 use std::sync::Arc;
 

@@ -118,14 +118,21 @@ impl Context {
         half_size: Vec3,
         orientation: Option<&[Real; 16]>,
     ) -> ApiResult {
-        let o = orientation.map_or(Mat4::IDENTITY, Mat4::from_cols_array);
-        if let Some(m) = orientation {
-            let r = finite(m);
-            self.check(r)?;
-        }
+        let o = match orientation {
+            None => Transform::IDENTITY,
+            Some(m) => {
+                let r = finite(m).and_then(|()| {
+                    // The user's matrix is inverted once, here, as a matrix the API is given.
+                    Transform::new(Mat4::from_cols_array(m)).ok_or(ApiError::InvalidShape(
+                        InvalidShape::new("box orientation matrix is singular"),
+                    ))
+                });
+                self.check(r)?
+            }
+        };
         self.add_shape(|mv| {
             Ok(Shape::Box(Box::new(OrientedBox::new(
-                mv, center, half_size, o,
+                mv, center, half_size, &o,
             )?)))
         })
     }

@@ -34,6 +34,45 @@ impl Transform {
         inv.is_finite().then_some(Self { m, inv })
     }
 
+    /// A translation by `v`, with its inverse in closed form.
+    pub fn translation(v: Vec3) -> Self {
+        Self {
+            m: Mat4::from_translation(v),
+            inv: Mat4::from_translation(-v),
+        }
+    }
+
+    /// A scale by `s` on each axis, with its inverse in closed form; `None` when a factor is
+    /// zero, not finite, or so small that its reciprocal is not finite.
+    pub fn scale(s: Vec3) -> Option<Self> {
+        let r = s.recip();
+        (s.is_finite() && r.is_finite()).then(|| Self {
+            m: Mat4::from_scale(s),
+            inv: Mat4::from_scale(r),
+        })
+    }
+
+    /// The frame whose axes are the columns `x`, `y`, `z` (mutually orthogonal, any lengths)
+    /// and whose origin is `origin`, with its inverse in closed form: row `i` of the inverse's
+    /// linear part is column `i` over its squared length. `None` when an axis is zero or the
+    /// result is not finite.
+    pub fn orthogonal_frame(x: Vec3, y: Vec3, z: Vec3, origin: Vec3) -> Option<Self> {
+        let (rx, ry, rz) = (
+            x / x.length_squared(),
+            y / y.length_squared(),
+            z / z.length_squared(),
+        );
+        let linear_inv = Mat3::from_cols(rx, ry, rz).transpose();
+        let inv = Mat4::from_mat3_translation(linear_inv, -(linear_inv * origin));
+        let m = Mat4::from_cols(
+            x.extend(0.0),
+            y.extend(0.0),
+            z.extend(0.0),
+            origin.extend(1.0),
+        );
+        (m.is_finite() && inv.is_finite()).then_some(Self { m, inv })
+    }
+
     /// Transforms a point (w = 1).
     #[inline]
     pub fn point(&self, p: Vec3) -> Vec3 {
@@ -101,6 +140,19 @@ impl Transform {
     }
 }
 
+/// `outer * inner` applies `inner` first, then `outer` (the matrix product), and its inverse is
+/// `inner.inv * outer.inv`: composing never inverts a matrix (pbrt's `Transform::operator*`).
+impl std::ops::Mul for Transform {
+    type Output = Transform;
+
+    fn mul(self, inner: Transform) -> Transform {
+        Transform {
+            m: self.m * inner.m,
+            inv: inner.inv * self.inv,
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -113,6 +165,40 @@ mod tests {
         let n = t.normal(Vec3::new(1.0, 1.0, 0.0)).normalize();
         let tangent = t.vector(Vec3::new(1.0, -1.0, 0.0));
         assert_relative_eq!(n.dot(tangent), 0.0, epsilon = 1e-6);
+    }
+
+    /// The largest difference between `t.m * t.inv` and the identity.
+    fn inverse_error(t: &Transform) -> Real {
+        let p = (t.m * t.inv).to_cols_array();
+        let i = Mat4::IDENTITY.to_cols_array();
+        p.iter()
+            .zip(i)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, Real::max)
+    }
+
+    #[test]
+    fn closed_form_inverses_and_composition_are_inverses() {
+        let tol = 64.0 * Real::EPSILON;
+        let t = Transform::translation(Vec3::new(1.5, -2.0, 3.25));
+        assert!(inverse_error(&t) <= tol);
+        let s = Transform::scale(Vec3::new(0.5, 4.0, -3.0)).unwrap();
+        assert!(inverse_error(&s) <= tol);
+        assert!(Transform::scale(Vec3::new(1.0, 0.0, 1.0)).is_none());
+        assert!(Transform::scale(Vec3::splat(Real::MIN_POSITIVE / 8.0)).is_none());
+        let w = Vec3::new(1.0, 2.0, -0.5);
+        let u = w.normalize().any_orthonormal_vector();
+        let v = w.normalize().cross(u);
+        let f = Transform::orthogonal_frame(2.0 * u, v, w, Vec3::new(-1.0, 0.5, 2.0)).unwrap();
+        assert!(inverse_error(&f) <= tol, "{}", inverse_error(&f));
+        assert!(Transform::orthogonal_frame(u, v, Vec3::ZERO, Vec3::ZERO).is_none());
+        let r = Transform::new(Mat4::from_rotation_y(0.7)).unwrap();
+        let c = r * t * s * f;
+        assert!(inverse_error(&c) <= 16.0 * tol, "{}", inverse_error(&c));
+        // The product is the matrix product, applied right to left.
+        let p = Vec3::new(0.25, -1.0, 2.0);
+        let expected = r.point(t.point(s.point(f.point(p))));
+        assert!((c.point(p) - expected).length() <= 16.0 * tol * expected.length().max(1.0));
     }
 
     #[test]

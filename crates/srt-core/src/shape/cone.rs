@@ -1,5 +1,5 @@
 use super::{count_in, nearest_in, InvalidShape, SurfacePoint};
-use crate::math::{Aabb, Mat4, Ray, Real, Transform, Vec2, Vec3, Vec4};
+use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3};
 
 /// An open truncated cone (a cylinder when both radii are equal) between a base and an apex
 /// circle, without caps, as NFF's `c` entity describes it. In its own space the axis runs along
@@ -30,27 +30,22 @@ impl Cone {
             && base_radius.is_finite()
             && apex_radius.is_finite();
         if !ok || base_radius + apex_radius == 0.0 {
-            return Err(InvalidShape(
+            return Err(InvalidShape::new(
                 "cone radii must be non-negative, finite and not both zero",
             ));
         }
         let axis = apex - base;
         if !(axis.length() > 0.0) || !axis.is_finite() || !base.is_finite() {
-            return Err(InvalidShape(
+            return Err(InvalidShape::new(
                 "cone base and apex must be distinct and finite",
             ));
         }
         let w = axis.normalize();
         let u = w.any_orthonormal_vector();
         let v = w.cross(u);
-        let frame = Mat4::from_cols(
-            u.extend(0.0),
-            v.extend(0.0),
-            axis.extend(0.0),
-            Vec4::from((base, 1.0)),
-        );
-        let to_world = Transform::new(modelview.m * frame)
-            .ok_or(InvalidShape("cone under a singular modelview"))?;
+        let frame = Transform::orthogonal_frame(u, v, axis, base)
+            .ok_or(InvalidShape::new("cone axis is too short or too long"))?;
+        let to_world = *modelview * frame;
         Ok(Self {
             to_world,
             base_radius,

@@ -32,15 +32,57 @@ pub use triangle::{Triangle, TriangleAttributes};
 
 use crate::math::{Aabb, Ray, Real, Vec2, Vec3};
 
-/// Why a shape could not be made: the input was degenerate. The API reports it as
-/// `InvalidValue`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub struct InvalidShape(pub &'static str);
+/// Why a shape could not be made: what was degenerate and, where one vertex is at fault,
+/// which. The API reports it as `srt_api::ApiError::InvalidShape` (OpenGL's `INVALID_VALUE`),
+/// and loaders print it in their warnings.
+///
+/// ```
+/// use srt_core::math::{Real, Transform, Vec3};
+/// use srt_core::shape::Polygon;
+/// let bad = [Vec3::ZERO, Vec3::X, Vec3::new(0.0, Real::NAN, 0.0)];
+/// let e = Polygon::new(&Transform::IDENTITY, &bad).unwrap_err();
+/// assert_eq!(e.vertex, Some(2));
+/// assert_eq!(e.to_string(), "polygon vertices must be finite (vertex 2)");
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct InvalidShape {
+    /// What was wrong, e.g. "polygon is not planar".
+    pub reason: &'static str,
+    /// The vertex at fault (0-based, in the order given), where one is.
+    pub vertex: Option<usize>,
+}
+
+impl InvalidShape {
+    /// A reason with no vertex named.
+    pub const fn new(reason: &'static str) -> Self {
+        Self {
+            reason,
+            vertex: None,
+        }
+    }
+
+    /// The same reason, naming vertex `i` (0-based).
+    pub const fn at_vertex(self, i: usize) -> Self {
+        Self {
+            vertex: Some(i),
+            ..self
+        }
+    }
+}
 
 impl std::fmt::Display for InvalidShape {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.0)
+        f.write_str(self.reason)?;
+        match self.vertex {
+            Some(i) => write!(f, " (vertex {i})"),
+            None => Ok(()),
+        }
     }
+}
+
+/// The index of the first vector that is not finite, if any.
+pub(crate) fn first_non_finite(points: &[Vec3]) -> Option<usize> {
+    points.iter().position(|v| !v.is_finite())
 }
 
 impl std::error::Error for InvalidShape {}

@@ -1,5 +1,5 @@
 use super::{count_in, nearest_in, InvalidShape, SurfacePoint};
-use crate::math::{Aabb, Mat4, Ray, Real, Transform, Vec2, Vec3};
+use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3};
 
 /// A box given by its centre and half extents, turned by an orientation matrix about its centre
 /// and placed by the modelview: world = modelview · translate(centre) · orientation · scale(half).
@@ -13,23 +13,27 @@ pub struct OrientedBox {
 }
 
 impl OrientedBox {
-    /// A box with `center` and `half_size` in object space, turned by `orientation` (any
-    /// invertible matrix; `Mat4::IDENTITY` for none) and placed by `modelview`. Fails for a half
-    /// size that is not positive and finite, or a singular matrix.
+    /// A box with `center` and `half_size` in object space, turned about its centre by
+    /// `orientation` (any invertible transform, its inverse stored with it;
+    /// [`Transform::IDENTITY`] for none) and placed by `modelview`. Nothing is inverted here.
+    ///
+    /// # Errors
+    /// [`InvalidShape`] for a half size that is not positive and finite (or too small for its
+    /// reciprocal to be) or a centre that is not finite.
     pub fn new(
         modelview: &Transform,
         center: Vec3,
         half_size: Vec3,
-        orientation: Mat4,
+        orientation: &Transform,
     ) -> Result<Self, InvalidShape> {
         if !(half_size.min_element() > 0.0 && half_size.is_finite() && center.is_finite()) {
-            return Err(InvalidShape("box half size must be positive and finite"));
+            return Err(InvalidShape::new(
+                "box half size must be positive and finite",
+            ));
         }
-        let m = modelview.m
-            * Mat4::from_translation(center)
-            * orientation
-            * Mat4::from_scale(half_size);
-        let to_world = Transform::new(m).ok_or(InvalidShape("box under a singular transform"))?;
+        let scale = Transform::scale(half_size)
+            .ok_or(InvalidShape::new("box half size is too small to scale by"))?;
+        let to_world = *modelview * Transform::translation(center) * *orientation * scale;
         Ok(Self { to_world })
     }
 
@@ -86,12 +90,19 @@ impl OrientedBox {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::Mat4;
     use approx::assert_relative_eq;
 
     const INF: Real = Real::INFINITY;
 
     fn unit_box() -> OrientedBox {
-        OrientedBox::new(&Transform::IDENTITY, Vec3::ZERO, Vec3::ONE, Mat4::IDENTITY).unwrap()
+        OrientedBox::new(
+            &Transform::IDENTITY,
+            Vec3::ZERO,
+            Vec3::ONE,
+            &Transform::IDENTITY,
+        )
+        .unwrap()
     }
 
     #[test]
@@ -110,8 +121,9 @@ mod tests {
     #[test]
     fn turned_box_matches_rotation() {
         // Turned 45° about y, a unit box reaches sqrt(2) along x.
-        let rot = Mat4::from_rotation_y(std::f64::consts::FRAC_PI_4 as Real);
-        let b = OrientedBox::new(&Transform::IDENTITY, Vec3::ZERO, Vec3::ONE, rot).unwrap();
+        let rot =
+            Transform::new(Mat4::from_rotation_y(std::f64::consts::FRAC_PI_4 as Real)).unwrap();
+        let b = OrientedBox::new(&Transform::IDENTITY, Vec3::ZERO, Vec3::ONE, &rot).unwrap();
         let ray = Ray::new(Vec3::new(-5.0, 0.0, 0.0), Vec3::X);
         let t = b.intersect(&ray, 0.0, INF).unwrap();
         assert_relative_eq!(t, 5.0 - (2.0 as Real).sqrt(), epsilon = 1e-5);
@@ -128,9 +140,9 @@ mod tests {
     #[test]
     fn degenerate_box_is_rejected() {
         let t = Transform::IDENTITY;
-        assert!(
-            OrientedBox::new(&t, Vec3::ZERO, Vec3::new(1.0, 0.0, 1.0), Mat4::IDENTITY).is_err()
-        );
-        assert!(OrientedBox::new(&t, Vec3::ZERO, Vec3::ONE, Mat4::ZERO).is_err());
+        let e = OrientedBox::new(&t, Vec3::ZERO, Vec3::new(1.0, 0.0, 1.0), &t).unwrap_err();
+        assert_eq!(e.reason, "box half size must be positive and finite");
+        let tiny = Vec3::splat(Real::MIN_POSITIVE / 8.0);
+        assert!(OrientedBox::new(&t, Vec3::ZERO, tiny, &t).is_err());
     }
 }

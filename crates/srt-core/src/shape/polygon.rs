@@ -1,4 +1,4 @@
-use super::{InvalidShape, SurfacePoint};
+use super::{first_non_finite, InvalidShape, SurfacePoint};
 use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3};
 
 /// A planar polygon of any vertex count, convex or concave, in any plane. The front face is the
@@ -30,14 +30,14 @@ impl Polygon {
     /// planar within 1e-3 of its size.
     pub fn new(modelview: &Transform, vertices: &[Vec3]) -> Result<Self, InvalidShape> {
         if vertices.len() < 3 {
-            return Err(InvalidShape("a polygon needs at least 3 vertices"));
+            return Err(InvalidShape::new("a polygon needs at least 3 vertices"));
         }
         if vertices.len() > u32::MAX as usize {
-            return Err(InvalidShape("too many polygon vertices"));
+            return Err(InvalidShape::new("too many polygon vertices"));
         }
         let vertices: Vec<Vec3> = vertices.iter().map(|&v| modelview.point(v)).collect();
-        if !vertices.iter().all(|v| v.is_finite()) {
-            return Err(InvalidShape("polygon vertices must be finite"));
+        if let Some(i) = first_non_finite(&vertices) {
+            return Err(InvalidShape::new("polygon vertices must be finite").at_vertex(i));
         }
         let bounds = Aabb::from_points(vertices.iter().copied());
         let size = bounds.extent().max_element();
@@ -49,7 +49,7 @@ impl Polygon {
         }
         let area2 = newell.length();
         if !(area2 > 64.0 * Real::EPSILON * size * size) {
-            return Err(InvalidShape(
+            return Err(InvalidShape::new(
                 "polygon has zero area (collinear or repeated vertices)",
             ));
         }
@@ -60,7 +60,8 @@ impl Polygon {
             .map(|v| (normal.dot(*v) - offset).abs())
             .fold(0.0, Real::max);
         if off_plane > PLANARITY_TOLERANCE * size {
-            return Err(InvalidShape("polygon is not planar"));
+            // No vertex is named: which one is "off" depends on the plane one fits.
+            return Err(InvalidShape::new("polygon is not planar"));
         }
         let u_axis = normal.any_orthonormal_vector();
         let v_axis = normal.cross(u_axis);

@@ -1,5 +1,5 @@
 use super::{count_in, nearest_in, quadratic_roots, spherical_uv, InvalidShape, SurfacePoint};
-use crate::math::{Aabb, Mat4, Ray, Real, Transform, Vec3};
+use crate::math::{Aabb, Ray, Real, Transform, Vec3};
 
 /// A sphere. Under a transform that is a rotation and a uniform scale (the usual case) it is
 /// stored as a world-space centre and radius; under any other transform it becomes an
@@ -21,10 +21,9 @@ impl Sphere {
     /// the world. Fails for a radius that is not positive and finite, or a singular transform.
     pub fn new(modelview: &Transform, center: Vec3, radius: Real) -> Result<Self, InvalidShape> {
         if !(radius > 0.0 && radius.is_finite() && center.is_finite()) {
-            return Err(InvalidShape("sphere radius must be positive and finite"));
-        }
-        if Transform::new(modelview.m).is_none() {
-            return Err(InvalidShape("sphere under a singular modelview"));
+            return Err(InvalidShape::new(
+                "sphere radius must be positive and finite",
+            ));
         }
         if let Some(scale) = modelview.uniform_scale() {
             return Ok(Self {
@@ -33,9 +32,9 @@ impl Sphere {
                 ellipsoid: None,
             });
         }
-        let local = Mat4::from_translation(center) * Mat4::from_scale(Vec3::splat(radius));
-        let t = Transform::new(modelview.m * local)
-            .ok_or(InvalidShape("sphere under a singular modelview"))?;
+        let scale = Transform::scale(Vec3::splat(radius))
+            .ok_or(InvalidShape::new("sphere radius is too small to scale by"))?;
+        let t = *modelview * Transform::translation(center) * scale;
         Ok(Self {
             center: t.point(Vec3::ZERO),
             radius: 1.0,
@@ -138,6 +137,7 @@ impl Sphere {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::math::Mat4;
     use approx::assert_relative_eq;
 
     const INF: Real = Real::INFINITY;

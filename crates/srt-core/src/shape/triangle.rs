@@ -1,4 +1,4 @@
-use super::{InvalidShape, SurfacePoint};
+use super::{first_non_finite, InvalidShape, SurfacePoint};
 use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3};
 
 /// Optional per-vertex data of a triangle.
@@ -29,29 +29,32 @@ impl Triangle {
         attributes: TriangleAttributes,
     ) -> Result<Self, InvalidShape> {
         let p = p.map(|v| modelview.point(v));
-        if !p.iter().all(|v| v.is_finite()) {
-            return Err(InvalidShape("triangle vertices must be finite"));
+        if let Some(i) = first_non_finite(&p) {
+            return Err(InvalidShape::new("triangle vertices must be finite").at_vertex(i));
         }
         let size = Aabb::from_points(p).extent().max_element();
         let area2 = (p[1] - p[0]).cross(p[2] - p[0]).length();
         if !(area2 > 64.0 * Real::EPSILON * size * size) {
-            return Err(InvalidShape("triangle has zero area"));
+            return Err(InvalidShape::new("triangle has zero area"));
         }
         let normals = match attributes.normals {
             None => None,
             Some(n) => {
                 let n = n.map(|n| modelview.normal(n).normalize_or_zero());
-                if n.iter().any(|n| *n == Vec3::ZERO || !n.is_finite()) {
-                    return Err(InvalidShape(
+                if let Some(i) = n.iter().position(|n| *n == Vec3::ZERO || !n.is_finite()) {
+                    return Err(InvalidShape::new(
                         "triangle vertex normals must be non-zero and finite",
-                    ));
+                    )
+                    .at_vertex(i));
                 }
                 Some(n)
             }
         };
         if let Some(uv) = attributes.uvs {
-            if !uv.iter().all(|t| t.is_finite()) {
-                return Err(InvalidShape("triangle texture coordinates must be finite"));
+            if let Some(i) = uv.iter().position(|t| !t.is_finite()) {
+                return Err(
+                    InvalidShape::new("triangle texture coordinates must be finite").at_vertex(i),
+                );
             }
         }
         let attributes = TriangleAttributes {

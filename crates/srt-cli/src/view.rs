@@ -43,12 +43,18 @@ impl<'a> Overriding<'a> {
     }
 }
 
+/// The sine of the smallest angle between the view direction and a usable up vector: closer to
+/// parallel, the camera's side axis (their cross product) is too ill-conditioned to trust, so a
+/// substitute up is chosen. A geometric choice (about 0.2 arc seconds), far above the rounding
+/// that `srt_api`'s `look_at` refuses, so every up kept here is one it accepts.
+const MIN_UP_SINE: Real = 1e-6;
+
 /// An up vector that is not parallel to the view direction: `up` itself when it works, else
 /// the one a camera tilted from the horizontal to straight down (or up) would have: -z when
 /// looking down +y's opposite, +z when looking up, any perpendicular otherwise.
 pub fn usable_up(dir: Vec3, up: Vec3) -> Vec3 {
     let (d, u) = (dir.normalize_or_zero(), up.normalize_or_zero());
-    if d.cross(u).length() >= 1e-6 {
+    if d.cross(u).length() >= MIN_UP_SINE {
         return up;
     }
     if d.y.abs() > 0.999 {

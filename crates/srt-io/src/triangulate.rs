@@ -25,11 +25,17 @@ const MAX_VERTICES: usize = 1 << 24;
 /// (a 2^15-vertex star takes about a second).
 pub const MAX_CONCAVE: usize = 1 << 15;
 
+/// How concave (as twice a triangle's area over the polygon's squared extent) a cut of the
+/// halving fan may be and still be taken: the slight concavity of vertices on a circle or line
+/// printed to a few digits, as SPD files print them, which is input noise rather than
+/// rounding in the arithmetic, hence a fixed value for both precisions.
+const HALVING_CONCAVITY: Real = 1e-9;
+
 /// Triangles of a convex outline `p` (counter-clockwise) by halving: cut off every other
 /// corner, then again on what is left; `n - 2` triangles in linear time, in the outline's
 /// winding, well shaped (a fan would make slivers). `None` unless the outline turns once in
-/// all and every corner cut, at every level, turns left or straight within a tolerance of
-/// 1e-9 of the squared diameter (so rounded coordinates pass, a dent or a bay does not).
+/// all and every corner cut, at every level, turns left or straight within
+/// [`HALVING_CONCAVITY`] of the squared diameter (so rounded coordinates pass, a dent or a bay does not).
 fn halving(p: &[Vec2]) -> Option<Vec<[usize; 3]>> {
     let n = p.len();
     let mut turning = 0.0f64;
@@ -44,7 +50,7 @@ fn halving(p: &[Vec2]) -> Option<Vec<[usize; 3]>> {
     let (lo, hi) = p
         .iter()
         .fold((p[0], p[0]), |(lo, hi), &q| (lo.min(q), hi.max(q)));
-    let tolerance = -1e-9 * (hi - lo).length_squared();
+    let tolerance = -HALVING_CONCAVITY * (hi - lo).length_squared();
     let cut = |t: [usize; 3], out: &mut Vec<[usize; 3]>| {
         let (a, b, c) = (p[t[0]], p[t[1]], p[t[2]]);
         out.push(t);

@@ -63,6 +63,11 @@ pub const OFFSET_RELATIVE: Real = 1.0e-9;
 #[cfg(feature = "single")]
 pub const OFFSET_RELATIVE: Real = 2.0e-4;
 
+/// A relative size below which a quantity computed in [`Real`] is rounding noise and is taken
+/// as zero: 64 units in the last place of the quantities it is measured against. Used for a
+/// shape's zero area, a ray parallel to a plane and a cone's vanishing quadratic term.
+pub const ROUNDING_NOISE: Real = 64.0 * Real::EPSILON;
+
 /// `gamma(n)` of pbrt: a bound on the relative rounding error of `n` floating-point operations.
 #[inline]
 pub fn gamma(n: u32) -> Real {

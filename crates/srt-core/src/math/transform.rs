@@ -1,5 +1,11 @@
 use super::{Aabb, Mat3, Mat4, Ray, Real, Vec3};
 
+/// How far (relative to the squared scale) the columns of a linear part may be from equal
+/// length and orthogonal for [`Transform::uniform_scale`] to call it a similarity: the
+/// rounding of a few composed rotations and scales (1024 units in the last place), not more,
+/// so that any deliberate squash larger than rounding makes an ellipsoid.
+pub const SIMILARITY_TOLERANCE: Real = 1024.0 * Real::EPSILON;
+
 /// An affine transform stored with its inverse (pbrt's `Transform`): points, vectors and
 /// normals each have their own method, and normals use the inverse transpose, so a sphere
 /// under a non-uniform scale gets the normals of the ellipsoid it became.
@@ -115,8 +121,7 @@ impl Transform {
         let l = Mat3::from_mat4(self.m);
         let (a, b, c) = (l.x_axis, l.y_axis, l.z_axis);
         let s2 = a.length_squared();
-        let tol =
-            1e-9 * s2.max(Real::MIN_POSITIVE) * if cfg!(feature = "single") { 1e4 } else { 1.0 };
+        let tol = SIMILARITY_TOLERANCE * s2.max(Real::MIN_POSITIVE);
         let ok = (b.length_squared() - s2).abs() <= tol
             && (c.length_squared() - s2).abs() <= tol
             && a.dot(b).abs() <= tol

@@ -1,5 +1,5 @@
 use super::{count_in, nearest_in, InvalidShape, SurfacePoint};
-use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3};
+use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3, ROUNDING_NOISE};
 
 /// An open truncated cone (a cylinder when both radii are equal) between a base and an apex
 /// circle, without caps, as NFF's `c` entity describes it. In its own space the axis runs along
@@ -63,8 +63,10 @@ impl Cone {
         let a = d.x * d.x + d.y * d.y - k * k * d.z * d.z;
         let h = o.x * d.x + o.y * d.y - k * d.z * r_o;
         let c = o.x * o.x + o.y * o.y - r_o * r_o;
-        let scale = d.length_squared();
-        if a.abs() <= 1.0e-12 * scale {
+        // `a` is a difference of terms up to (1 + k²)|d|²: below the rounding noise of those,
+        // it is zero.
+        let scale = d.length_squared() * (1.0 + k * k);
+        if a.abs() <= ROUNDING_NOISE * scale {
             // The ray runs parallel to a generator line (or along a cylinder's axis): linear.
             if h == 0.0 {
                 return (None, l);

@@ -1,5 +1,5 @@
 use super::{first_non_finite, InvalidShape, SurfacePoint};
-use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3};
+use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3, ROUNDING_NOISE};
 
 /// A planar polygon of any vertex count, convex or concave, in any plane. The front face is the
 /// side from which the vertices run counter-clockwise; its normal is Newell's.
@@ -48,7 +48,7 @@ impl Polygon {
             newell += (a - vertices[0]).cross(b - vertices[0]);
         }
         let area2 = newell.length();
-        if !(area2 > 64.0 * Real::EPSILON * size * size) {
+        if !(area2 > ROUNDING_NOISE * size * size) {
             return Err(InvalidShape::new(
                 "polygon has zero area (collinear or repeated vertices)",
             ));
@@ -88,7 +88,7 @@ impl Polygon {
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<Real> {
         let denom = self.normal.dot(ray.dir);
-        if denom.abs() <= 1.0e-12 * ray.dir.length() {
+        if denom.abs() <= ROUNDING_NOISE * ray.dir.length() {
             return None;
         }
         let t = self.normal.dot(self.vertices[0] - ray.origin) / denom;

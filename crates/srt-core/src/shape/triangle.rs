@@ -1,5 +1,5 @@
 use super::{first_non_finite, InvalidShape, SurfacePoint};
-use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3};
+use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3, ROUNDING_NOISE};
 
 /// Optional per-vertex data of a triangle.
 #[derive(Clone, Debug, PartialEq, Default)]
@@ -34,7 +34,7 @@ impl Triangle {
         }
         let size = Aabb::from_points(p).extent().max_element();
         let area2 = (p[1] - p[0]).cross(p[2] - p[0]).length();
-        if !(area2 > 64.0 * Real::EPSILON * size * size) {
+        if !(area2 > ROUNDING_NOISE * size * size) {
             return Err(InvalidShape::new("triangle has zero area"));
         }
         let normals = match attributes.normals {

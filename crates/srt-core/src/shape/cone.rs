@@ -16,8 +16,12 @@ pub struct Cone {
 
 impl Cone {
     /// A cone between `base` (radius `base_radius`) and `apex` (radius `apex_radius`) in object
-    /// space, placed by `modelview`. Fails for a negative or non-finite radius, both radii zero,
-    /// or base and apex at the same place.
+    /// space, placed by `modelview`.
+    ///
+    /// # Errors
+    /// [`InvalidShape`] for a negative or non-finite radius, both radii zero, base and apex at
+    /// the same place or not finite, or an axis so short or long that its frame's closed-form
+    /// inverse is not finite.
     pub fn new(
         modelview: &Transform,
         base: Vec3,

@@ -26,8 +26,12 @@ const PLANARITY_TOLERANCE: Real = 1.0e-3;
 
 impl Polygon {
     /// A polygon through `vertices` given in the object space that `modelview` maps to the world.
-    /// Fails for fewer than 3 vertices, non-finite ones, zero area, or a polygon that is not
-    /// planar within 1e-3 of its size.
+    ///
+    /// # Errors
+    /// [`InvalidShape`] for fewer than 3 vertices (or more than `u32::MAX`), a vertex that is
+    /// not finite after the transform (naming it), zero area (twice the Newell area not above
+    /// [`ROUNDING_NOISE`] times the squared size), or a vertex farther than 1e-3 of the size
+    /// from the plane.
     pub fn new(modelview: &Transform, vertices: &[Vec3]) -> Result<Self, InvalidShape> {
         if vertices.len() < 3 {
             return Err(InvalidShape::new("a polygon needs at least 3 vertices"));

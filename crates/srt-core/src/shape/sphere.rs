@@ -18,7 +18,12 @@ pub struct Sphere {
 
 impl Sphere {
     /// A sphere of `radius` about `center`, both in the object space that `modelview` maps to
-    /// the world. Fails for a radius that is not positive and finite, or a singular transform.
+    /// the world: a sphere again under a similarity, an ellipsoid under any other transform
+    /// (built by composing transforms, inverting none).
+    ///
+    /// # Errors
+    /// [`InvalidShape`] for a radius that is not positive and finite (or so small its
+    /// reciprocal is not finite), or a centre that is not finite.
     pub fn new(modelview: &Transform, center: Vec3, radius: Real) -> Result<Self, InvalidShape> {
         if !(radius > 0.0 && radius.is_finite() && center.is_finite()) {
             return Err(InvalidShape::new(

@@ -22,7 +22,12 @@ pub struct Triangle {
 
 impl Triangle {
     /// A triangle from object-space vertices and optional attributes under `modelview`.
-    /// Fails for non-finite vertices or zero area.
+    ///
+    /// # Errors
+    /// [`InvalidShape`] when a vertex is not finite (naming it), when twice the area is not
+    /// above [`ROUNDING_NOISE`] times the squared size of its bounds, when a vertex normal is
+    /// zero or not finite after the transform, or when a texture coordinate is not finite (each
+    /// naming the vertex).
     pub fn new(
         modelview: &Transform,
         p: [Vec3; 3],

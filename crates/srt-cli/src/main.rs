@@ -9,6 +9,7 @@
 //! options applied by [`view`]) → [`render`] → [`write`], then the summary and `--stats`
 //! ([`stats`]).
 
+mod bench;
 mod output;
 mod stats;
 mod view;
@@ -51,6 +52,9 @@ enum Command {
         #[command(flatten)]
         output: Output,
     },
+    /// Measure ray throughput on a mesh (OBJ): the workloads and camera of
+    /// shared/bench/embree_bench.c, one line each, to compare with embree.sh.
+    Bench(bench::BenchArgs),
 }
 
 #[derive(Args, Debug, Clone)]
@@ -242,7 +246,11 @@ struct BuildTimes {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     safety::remove_temporary_files_on_signals();
-    match run(cli) {
+    let result = match cli.command {
+        Some(Command::Bench(args)) => bench::run(args),
+        command => run(Cli { command, ..cli }),
+    };
+    match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure { code, message }) => fail(code, message),
     }
@@ -288,6 +296,7 @@ fn parse_options(cli: Cli) -> Result<Plan, Failure> {
     let (scene, opts) = match cli.command {
         None => (None, cli.output),
         Some(Command::Render { scene, output }) => (Some(scene), output),
+        Some(Command::Bench(_)) => return Err(Failure::usage("srt bench does not render")),
     };
     check_options(&opts, scene.is_some()).map_err(Failure::usage)?;
     let (out, format) =
@@ -772,7 +781,7 @@ mod tests {
         assert!(Cli::try_parse_from(["srt", "--ss", "17"]).is_err());
         let smooth = |args: &[&str]| match Cli::try_parse_from(args).unwrap().command {
             Some(Command::Render { output, .. }) => output.smooth,
-            None => None,
+            _ => None,
         };
         assert_eq!(smooth(&["srt", "render", "a.obj", "--smooth"]), Some(60.0));
         assert_eq!(

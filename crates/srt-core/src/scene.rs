@@ -19,7 +19,7 @@ use crate::camera::Camera;
 use crate::light::Light;
 use crate::material::Material;
 use crate::math::{Aabb, Ray, Real, Rgba, Vec3};
-use crate::shape::Shape;
+use crate::shape::{Shape, SurfacePoint};
 use crate::texture::Texture;
 
 /// Everything a scene is made of, before the BVH is built.
@@ -220,6 +220,11 @@ impl Scene {
         self.bvh.closest(ray, t_min, t_max, |i, limit| {
             shapes[i as usize].intersect(ray, t_min, limit)
         })
+    }
+
+    /// The shading point of a hit that [`Scene::intersect`] returned for this ray.
+    pub fn surface(&self, id: u32, ray: &Ray, t: Real) -> SurfacePoint {
+        self.shapes()[id as usize].surface(ray, t)
     }
 
     /// Closest hit by testing every shape: the reference the BVH is tested against.

@@ -46,6 +46,16 @@ fn red_sphere(ctx: &mut Context) -> ApiResult {
 }
 
 /// The seed program: one red reflective sphere. Leaves the scene ended in `ctx`.
+///
+/// # Errors
+///
+/// All its values are valid, so only the state of `ctx` can make it fail:
+/// - [`ApiError::InvalidOperation`] between `begin` and `end`, or when a scene is already
+///   being built ([`Context::begin_scene`]).
+/// - [`ApiError::OutOfMemory`] when the scene's shape or material lists cannot grow.
+///
+/// The calls before the failing one keep their effect (lens, clear colour, light 0, the
+/// PROJECTION matrix), as the C program's calls would.
 pub fn seed(ctx: &mut Context) -> ApiResult {
     setup(ctx)?;
     red_sphere(ctx)?;
@@ -53,6 +63,12 @@ pub fn seed(ctx: &mut Context) -> ApiResult {
 }
 
 /// The original SRT demo (floor, three spheres, box), super sampled. Leaves the scene ended.
+///
+/// # Errors
+///
+/// As [`seed`]: [`ApiError::InvalidOperation`] between `begin` and `end` or when a scene is
+/// already being built, [`ApiError::OutOfMemory`] when a list of the scene cannot grow; the
+/// calls before the failing one keep their effect.
 pub fn original_demo(ctx: &mut Context) -> ApiResult {
     ctx.super_sampling_enabled(true)?;
     setup(ctx)?;

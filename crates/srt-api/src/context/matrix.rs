@@ -45,6 +45,13 @@ impl MatrixStack {
         self.entries.last().expect("a matrix stack is never empty")
     }
 
+    fn last_mut(&mut self) -> &mut (Mat4, Option<Transform>) {
+        // `pop` refuses to take the last matrix, so the stack is never empty.
+        self.entries
+            .last_mut()
+            .expect("a matrix stack is never empty")
+    }
+
     /// The top matrix.
     pub fn top(&self) -> Mat4 {
         self.last().0
@@ -57,10 +64,7 @@ impl MatrixStack {
 
     /// Replaces the top matrix (and computes its inverse).
     pub fn set_top(&mut self, m: Mat4) {
-        *self
-            .entries
-            .last_mut()
-            .expect("a matrix stack is never empty") = (m, Transform::new(m));
+        *self.last_mut() = (m, Transform::new(m));
     }
 
     /// How many matrices the stack holds (1 when nothing is pushed).
@@ -71,7 +75,9 @@ impl MatrixStack {
     /// Pushes a copy of the top.
     ///
     /// # Errors
-    /// `StackOverflow` when the stack already holds [`MAX_STACK_DEPTH`] matrices.
+    ///
+    /// [`ApiError::StackOverflow`] when the stack already holds [`MAX_STACK_DEPTH`] matrices;
+    /// the stack is not changed.
     pub fn push(&mut self) -> ApiResult {
         if self.entries.len() >= MAX_STACK_DEPTH {
             return Err(ApiError::StackOverflow);
@@ -84,7 +90,8 @@ impl MatrixStack {
     /// Pops the top.
     ///
     /// # Errors
-    /// `StackUnderflow` when only one matrix is left.
+    ///
+    /// [`ApiError::StackUnderflow`] when only one matrix is left; the stack is not changed.
     pub fn pop(&mut self) -> ApiResult {
         if self.entries.len() <= 1 {
             return Err(ApiError::StackUnderflow);
@@ -138,12 +145,24 @@ impl Context {
     }
 
     /// Chooses the stack that the matrix calls edit.
+    ///
+    /// # Errors
+    ///
+    /// [`ApiError::InvalidOperation`] between `begin` and `end`; the mode is not changed.
     pub fn matrix_mode(&mut self, mode: MatrixMode) -> ApiResult {
         let r = self.outside_primitive().map(|_| self.mode = mode);
         self.check(r)
     }
 
-    /// `matrix_mode` from the C API's code; an unknown code is `InvalidEnum`.
+    /// [`Context::matrix_mode`] from the C API's code (`GL_MODELVIEW` 0x1700,
+    /// `GL_PROJECTION` 0x1701).
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidEnum`] when `code` is neither 0x1700 nor 0x1701.
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    ///
+    /// The mode is not changed on error.
     pub fn matrix_mode_code(&mut self, code: u32) -> ApiResult {
         let r = MatrixMode::try_from(code);
         let mode = self.check(r)?;
@@ -164,21 +183,48 @@ impl Context {
     }
 
     /// Replaces the current matrix with the identity.
+    ///
+    /// # Errors
+    ///
+    /// [`ApiError::InvalidOperation`] between `begin` and `end`; the matrix is not changed.
     pub fn load_identity(&mut self) -> ApiResult {
         self.edit_top(&[], |m| *m = Mat4::IDENTITY)
     }
 
     /// Replaces the current matrix with a column-major one (`m[12..15]` is the translation).
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when an element of `m` is not finite (a singular `m` is
+    ///   allowed, as in GL; shapes placed under it are refused).
+    ///
+    /// The matrix is not changed on error.
     pub fn load_matrix(&mut self, m: &[Real; 16]) -> ApiResult {
         self.edit_top(m, |top| *top = Mat4::from_cols_array(m))
     }
 
     /// Multiplies the current matrix by a column-major one: `C = C · M`.
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when an element of `m` is not finite (a singular `m` is
+    ///   allowed, as in GL).
+    ///
+    /// The matrix is not changed on error.
     pub fn mult_matrix(&mut self, m: &[Real; 16]) -> ApiResult {
         self.edit_top(m, |top| *top *= Mat4::from_cols_array(m))
     }
 
     /// `C = C · T(x, y, z)`.
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when `x`, `y` or `z` is not finite.
+    ///
+    /// The matrix is not changed on error.
     pub fn translate(&mut self, x: Real, y: Real, z: Real) -> ApiResult {
         self.edit_top(&[x, y, z], |top| {
             *top *= Mat4::from_translation(Vec3::new(x, y, z))
@@ -188,6 +234,14 @@ impl Context {
     /// `C = C · R(angle, axis)`, angle in degrees, counter-clockwise looking down the axis
     /// toward the origin; any nonzero axis is normalised, however short or long (as in GL), and a
     /// zero axis leaves the matrix as it is.
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when the angle or an axis component is not finite (a zero
+    ///   axis is not an error).
+    ///
+    /// The matrix is not changed on error.
     pub fn rotate(&mut self, angle_degrees: Real, x: Real, y: Real, z: Real) -> ApiResult {
         self.edit_top(&[angle_degrees, x, y, z], |top| {
             if let Some(axis) = unit_axis(Vec3::new(x, y, z)) {
@@ -197,6 +251,14 @@ impl Context {
     }
 
     /// `C = C · S(x, y, z)`.
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when `x`, `y` or `z` is not finite (a zero factor is allowed,
+    ///   as in GL).
+    ///
+    /// The matrix is not changed on error.
     pub fn scale(&mut self, x: Real, y: Real, z: Real) -> ApiResult {
         self.edit_top(&[x, y, z], |top| {
             *top *= Mat4::from_scale(Vec3::new(x, y, z))
@@ -206,7 +268,12 @@ impl Context {
     /// Pushes a copy of the current matrix.
     ///
     /// # Errors
-    /// `StackOverflow` past [`MAX_STACK_DEPTH`]; `InvalidOperation` between `begin` and `end`.
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::StackOverflow`] when the current stack already holds [`MAX_STACK_DEPTH`]
+    ///   matrices.
+    ///
+    /// The stack is not changed on error.
     pub fn push_matrix(&mut self) -> ApiResult {
         let r = self.outside_primitive().and_then(|_| self.stack().push());
         self.check(r)
@@ -215,7 +282,11 @@ impl Context {
     /// Pops the current matrix.
     ///
     /// # Errors
-    /// `StackUnderflow` when only one is left; `InvalidOperation` between `begin` and `end`.
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::StackUnderflow`] when the current stack holds only one matrix.
+    ///
+    /// The stack is not changed on error.
     pub fn pop_matrix(&mut self) -> ApiResult {
         let r = self.outside_primitive().and_then(|_| self.stack().pop());
         self.check(r)
@@ -240,6 +311,14 @@ impl Context {
 
     /// A perspective lens with an infinite far plane: vertical field of view in degrees
     /// (0 < fovy < 180), aspect width/height (> 0), near clipping distance (> 0).
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when a value is not finite, `fovy_degrees` is outside the open
+    ///   interval (0, 180), or `aspect` or `near` is not positive.
+    ///
+    /// The lens is not changed on error.
     pub fn perspective(&mut self, fovy_degrees: Real, aspect: Real, near: Real) -> ApiResult {
         let ok = fovy_degrees > 0.0 && fovy_degrees < 180.0 && aspect > 0.0 && near > 0.0;
         self.set_lens(
@@ -253,8 +332,15 @@ impl Context {
         )
     }
 
-    /// A `glFrustum` lens; `InvalidValue` if near or far ≤ 0, left = right, bottom = top or
-    /// near = far.
+    /// A `glFrustum` lens.
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when a value is not finite, `near` or `far` is not positive,
+    ///   `left == right`, `bottom == top` or `near == far` (GL's `glFrustum`).
+    ///
+    /// The lens is not changed on error.
     pub fn frustum(
         &mut self,
         left: Real,
@@ -279,8 +365,15 @@ impl Context {
         )
     }
 
-    /// A `glOrtho` lens (parallel rays); `InvalidValue` if left = right, bottom = top or
-    /// near = far.
+    /// A `glOrtho` lens (parallel rays).
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when a value is not finite, `left == right`, `bottom == top`
+    ///   or `near == far` (GL's `glOrtho`; `near` and `far` may be negative).
+    ///
+    /// The lens is not changed on error.
     pub fn ortho(
         &mut self,
         left: Real,
@@ -307,7 +400,15 @@ impl Context {
 
     /// Sets the camera's pose (the top of the PROJECTION stack, whatever the matrix mode) to
     /// look from `eye` at `center` with `up` upward: the inverse of `gluLookAt`'s view matrix.
-    /// `InvalidValue` if eye = center or up is parallel to the view direction.
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when a component of `eye`, `center` or `up` is not finite,
+    ///   `center - eye` is zero (or overflows), `up` is zero, or `up` is parallel to the view
+    ///   direction up to rounding (the sine of the angle between them at most `8 · Real::EPSILON`).
+    ///
+    /// The pose is not changed on error.
     pub fn look_at(&mut self, eye: Vec3, center: Vec3, up: Vec3) -> ApiResult {
         let r = self.outside_primitive().and_then(|_| {
             finite(&[

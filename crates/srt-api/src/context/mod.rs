@@ -104,6 +104,11 @@ fn finite(values: &[Real]) -> ApiResult {
 impl Context {
     /// A context for images of `width`×`height` pixels, in OpenGL's initial state except that
     /// lighting is on and the scene ambient is 0 (as in the original SRT).
+    ///
+    /// # Errors
+    ///
+    /// [`ApiError::InvalidValue`] when `width` or `height` is 0 or `width * height` exceeds
+    /// [`render::MAX_PIXELS`].
     pub fn with_size(width: u32, height: u32) -> ApiResult<Self> {
         if width == 0 || height == 0 || width as u64 * height as u64 > render::MAX_PIXELS {
             return Err(ApiError::InvalidValue);
@@ -199,6 +204,14 @@ impl Context {
     }
 
     /// Sets the image size (the window's, in the C API).
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when `width` or `height` is 0 or `width * height` exceeds
+    ///   [`render::MAX_PIXELS`].
+    ///
+    /// The size is not changed on error.
     pub fn set_size(&mut self, width: u32, height: u32) -> ApiResult {
         let r = (|| {
             self.outside_primitive()?;

@@ -11,6 +11,8 @@
 //! assert_eq!(ctx.scene().unwrap().shapes().len(), 5);
 //! ```
 
+#[cfg(doc)]
+use crate::ApiError;
 use crate::{ApiResult, Context, MatrixMode};
 use srt_core::math::{Real, Rgba, Vec3, Vec4};
 

@@ -78,6 +78,12 @@ pub struct PngOptions {
 
 impl Image {
     /// An image filled with one colour.
+    ///
+    /// # Panics
+    ///
+    /// When `width × height × 16` bytes exceed `isize::MAX` (the allocation would overflow), and
+    /// the process aborts when the memory cannot be had: for a size from user input use
+    /// [`Image::try_new`].
     pub fn new(width: u32, height: u32, fill: [f32; 4]) -> Self {
         Self {
             width,
@@ -125,14 +131,35 @@ impl Image {
         &mut self.pixels
     }
 
+    /// The index of pixel (`x`, `y`) in [`Image::pixels`]; panics outside the image (an `x`
+    /// past the row would otherwise name a pixel of the next row).
+    fn index(&self, x: u32, y: u32) -> usize {
+        assert!(
+            x < self.width && y < self.height,
+            "pixel ({x}, {y}) outside a {}x{} image",
+            self.width,
+            self.height
+        );
+        y as usize * self.width as usize + x as usize
+    }
+
     /// The pixel at column `x`, row `y` (row 0 at the top).
+    ///
+    /// # Panics
+    ///
+    /// When `x ≥ width` or `y ≥ height`.
     pub fn pixel(&self, x: u32, y: u32) -> [f32; 4] {
-        self.pixels[y as usize * self.width as usize + x as usize]
+        self.pixels[self.index(x, y)]
     }
 
     /// Sets one pixel.
+    ///
+    /// # Panics
+    ///
+    /// When `x ≥ width` or `y ≥ height`.
     pub fn set_pixel(&mut self, x: u32, y: u32, value: [f32; 4]) {
-        self.pixels[y as usize * self.width as usize + x as usize] = value;
+        let i = self.index(x, y);
+        self.pixels[i] = value;
     }
 
     /// 8-bit RGBA, clamped, optionally sRGB encoded (alpha is never encoded).
@@ -148,6 +175,11 @@ impl Image {
     }
 
     /// The PNG file's bytes.
+    ///
+    /// # Errors
+    ///
+    /// An [`io::ErrorKind::Other`] error when the PNG encoder refuses the image: a width or height
+    /// of 0 (PNG has no empty image).
     pub fn encode_png(&self, options: PngOptions) -> io::Result<Vec<u8>> {
         let mut bytes = Vec::new();
         self.write_png_to(&mut bytes, options)?;
@@ -192,11 +224,22 @@ impl Image {
     }
 
     /// Writes a PNG file (atomically).
+    ///
+    /// # Errors
+    ///
+    /// As [`Image::encode_png`] for the encoding, and as [`write_atomically`] for the file: the
+    /// directory cannot take the temporary file, a write, `fsync` or the rename fails, or the
+    /// program is stopping. `path` is untouched on any error.
     pub fn write_png(&self, path: &Path, options: PngOptions) -> io::Result<()> {
         write_atomically(path, |w| self.write_png_to(w, options))
     }
 
     /// Writes a binary PPM (P6, 8-bit RGB as the values are) file (atomically).
+    ///
+    /// # Errors
+    ///
+    /// As [`write_atomically`]: the temporary file cannot be created, a write, `fsync` or the
+    /// rename fails, or the program is stopping. `path` is untouched on any error.
     pub fn write_ppm(&self, path: &Path) -> io::Result<()> {
         write_atomically(path, |w| {
             write!(w, "P6\n{} {}\n255\n", self.width, self.height)?;
@@ -208,6 +251,11 @@ impl Image {
     }
 
     /// Writes a PFM file (linear float RGB, little-endian, rows bottom to top), atomically.
+    ///
+    /// # Errors
+    ///
+    /// As [`write_atomically`]: the temporary file cannot be created, a write, `fsync` or the
+    /// rename fails, or the program is stopping. `path` is untouched on any error.
     pub fn write_pfm(&self, path: &Path) -> io::Result<()> {
         write_atomically(path, |w| {
             write!(w, "PF\n{} {}\n-1.0\n", self.width, self.height)?;
@@ -224,6 +272,11 @@ impl Image {
 
     /// Writes a one-channel PFM (`Pf`: channel `channel` of each pixel, little-endian, rows
     /// bottom to top), atomically: what depth buffers are stored as.
+    ///
+    /// # Errors
+    ///
+    /// As [`write_atomically`]: the temporary file cannot be created, a write, `fsync` or the
+    /// rename fails, or the program is stopping. `path` is untouched on any error.
     pub fn write_pfm_channel(&self, path: &Path, channel: usize) -> io::Result<()> {
         let channel = channel.min(3);
         write_atomically(path, |w| {
@@ -239,6 +292,11 @@ impl Image {
 
     /// Writes an OpenEXR file of 32-bit floats, atomically: RGB, or with `alpha` RGBA with the
     /// colour premultiplied by alpha (OpenEXR's convention).
+    ///
+    /// # Errors
+    ///
+    /// An [`io::ErrorKind::Other`] error when the OpenEXR encoder refuses the image, and the
+    /// errors of [`write_atomically`]. `path` is untouched on any error.
     pub fn write_exr(&self, path: &Path, alpha: bool) -> io::Result<()> {
         use image::ImageEncoder;
         let (data, color): (Vec<f32>, _) = if alpha {
@@ -260,6 +318,11 @@ impl Image {
     }
 
     /// Writes a Radiance HDR (RGBE) file, atomically; negative values become 0.
+    ///
+    /// # Errors
+    ///
+    /// An [`io::ErrorKind::Other`] error when the Radiance encoder refuses the image, and the
+    /// errors of [`write_atomically`]. `path` is untouched on any error.
     pub fn write_hdr(&self, path: &Path) -> io::Result<()> {
         let rgb: Vec<image::Rgb<f32>> = self
             .pixels
@@ -275,6 +338,11 @@ impl Image {
 
     /// Writes by extension ([`ImageFormat::from_path`]): `.png` (with `options`), `.ppm`,
     /// `.pfm`, `.exr` (with `options.alpha`) or `.hdr`.
+    ///
+    /// # Errors
+    ///
+    /// [`io::ErrorKind::InvalidInput`] when the extension of `path` is none of
+    /// [`KNOWN_EXTENSIONS`] (nothing is written); otherwise the errors of the writer it picks.
     pub fn save(&self, path: &Path, options: PngOptions) -> io::Result<()> {
         match ImageFormat::from_path(path) {
             Some(ImageFormat::Png) => self.write_png(path, options),
@@ -342,6 +410,16 @@ pub fn remove_unfinished_files() -> usize {
 /// - the rename replaces a symlink at `path` itself and never writes to its target;
 /// - while the write is going its temporary name is registered, so that
 ///   [`remove_unfinished_files`] (called on SIGINT/SIGTERM) can remove it.
+///
+/// # Errors
+///
+/// Nothing is left under `path` or beside it on any of these:
+/// - the error of creating the temporary file in the directory of `path` (missing,
+///   not writable);
+/// - [`io::ErrorKind::Interrupted`] when [`remove_unfinished_files`] has been called, before
+///   the write starts or while it is going;
+/// - the error of `write`, of copying the permissions of an existing target, of the flush, of
+///   `fsync`, or of the rename onto `path` (e.g. `path` is a directory).
 pub fn write_atomically(
     path: &Path,
     write: impl FnOnce(&mut BufWriter<fs::File>) -> io::Result<()>,

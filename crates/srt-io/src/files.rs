@@ -157,6 +157,14 @@ fn kind_of(t: fs::FileType) -> &'static str {
 }
 
 /// Checks `path` against the sandbox: its real path must lie inside the sandbox's real path.
+///
+/// # Errors
+///
+/// With a sandbox only (none: always `Ok`):
+/// - [`FileError::Io`] when the sandbox's folder or `path` cannot be resolved (missing, a
+///   broken symlink, no permission); the error names the one that failed;
+/// - [`FileError::OutsideSandbox`] when the real path of `path` is not inside the real path of
+///   the sandbox's folder.
 pub fn check_sandbox(path: &Path, policy: &FilePolicy) -> Result<(), FileError> {
     let Some(root) = &policy.sandbox else {
         return Ok(());
@@ -172,6 +180,14 @@ pub fn check_sandbox(path: &Path, policy: &FilePolicy) -> Result<(), FileError> 
 
 /// Opens `path` for reading if it is a regular file (symlinks followed), never blocking on a
 /// FIFO; returns it with its size.
+///
+/// # Errors
+///
+/// - As [`check_sandbox`].
+/// - [`FileError::Io`] when `path` cannot be examined or opened.
+/// - [`FileError::NotRegular`] when `path` (symlinks followed) is a directory, FIFO, socket or
+///   device, before it is opened or, if one was swapped in, after.
+/// - [`FileError::TooLarge`] when the file is over [`FilePolicy::max_file_bytes`].
 pub fn open_regular(path: &Path, policy: &FilePolicy) -> Result<(File, u64), FileError> {
     let io = |e| FileError::Io(path.to_path_buf(), e);
     check_sandbox(path, policy)?;
@@ -210,6 +226,14 @@ pub fn open_regular(path: &Path, policy: &FilePolicy) -> Result<(File, u64), Fil
 }
 
 /// Reads a whole regular file within the policy (see the module's rules).
+///
+/// # Errors
+///
+/// - As [`open_regular`].
+/// - [`FileError::OutOfMemory`] when the file's size in bytes cannot be reserved.
+/// - [`FileError::Io`] when a read fails.
+/// - [`FileError::TooLarge`] when the file grew past [`FilePolicy::max_file_bytes`] since it
+///   was examined.
 pub fn read_file(path: &Path, policy: &FilePolicy) -> Result<Vec<u8>, FileError> {
     let (file, size) = open_regular(path, policy)?;
     let mut bytes = Vec::new();
@@ -235,6 +259,12 @@ pub fn read_file(path: &Path, policy: &FilePolicy) -> Result<Vec<u8>, FileError>
 /// a `#` on their line (comments, in NFF, OBJ and MTL alike) may be anything and are replaced
 /// by U+FFFD; any other invalid UTF-8 is an error at its `file:line:col`. With `quote` false
 /// (a file the scene names, not the scene itself) the error does not show the line.
+///
+/// # Errors
+///
+/// A [`LoadError`] at the `file:line:col` of the first invalid UTF-8 byte that is not after a
+/// `#` on its line, naming the byte; with `quote` it also holds the line (invalid bytes shown
+/// as U+FFFD).
 pub fn decode_text<'a>(
     file: &str,
     bytes: &'a [u8],
@@ -305,6 +335,10 @@ pub fn decode_text<'a>(
 
 /// [`decode_text`] of bytes the caller owns: valid UTF-8 becomes the `String` in place, so a
 /// large scene file is not held twice.
+///
+/// # Errors
+///
+/// As [`decode_text`].
 pub fn decode_text_owned(file: &str, mut bytes: Vec<u8>, quote: bool) -> Result<String, LoadError> {
     let in_place = match decode_text(file, &bytes, quote)? {
         Cow::Borrowed(s) => Some(bytes.len() - s.len()),

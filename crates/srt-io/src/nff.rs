@@ -258,6 +258,26 @@ fn lens_and_pose(
 /// Loads NFF `text` (named `file` in messages) into `sink`: sets the size, lens, camera,
 /// background and depth, begins the scene and makes the lights and shapes. The scene is left
 /// open: the caller ends it (and so decides when the BVH is built).
+///
+/// # Errors
+///
+/// A [`LoadError`] at the token to blame (or at the end of the file) when:
+/// - the file starts with `nff` (Sense8's format of the same name);
+/// - a statement is cut short, a keyword of `v` is missing or misspelt, or a number does not
+///   parse or is not finite in SRT's `Real`;
+/// - the view angle is not strictly between 0 and 180 degrees, a resolution is over
+///   2^15 or the pixel count is 0 or over [`MAX_PIXELS`];
+/// - an `f` has a transmittance above 0 with an index of refraction of 0 or less;
+/// - a `p` or `pp` vertex count is over 2^24;
+/// - there is no `v`;
+/// - SRT cannot make camera rays for the view (at `options.size` if given): `at` equals
+///   `from`, `up` is zero or along the view, or the angle, `hither` or the distance is out of
+///   the precision's range (see the module's rules);
+/// - `sink` refuses a setup call, a light or a material (e.g. it is already building a scene,
+///   or an `f`'s products overflow); the scene may then be left begun.
+///
+/// Degenerate spheres, cones, polygons and patches are not errors: they are skipped with a
+/// [`Warning`] saying why. Unknown statements are skipped with one warning each.
 pub fn load_nff(
     file: &str,
     text: &str,

@@ -172,11 +172,22 @@ fn copy_tile(buffer: &mut [u32], width: usize, tile: &Tile) {
 
 /// Renders `ctx`'s scene, showing each tile in `window` as soon as it is done, and the whole
 /// image at the end. Headless, it just renders.
+///
+/// # Errors
+///
+/// As [`Context::render_with`]: `InvalidOperation` while a scene is being built, between
+/// `begin` and `end` or when no scene was ended; `InvalidValue` when the renderer refuses the
+/// size or the camera; `OutOfMemory` when memory or worker threads cannot be had. On error
+/// the window shows what it showed, with the tiles that finished before the error.
 pub fn render_into(window: &mut Window, ctx: &mut Context) -> ApiResult<RenderOutput> {
     render_into_with(window, ctx, &|_, _, _| {})
 }
 
 /// [`render_into`], also calling `on_tile(tile, done, total)` for each finished tile.
+///
+/// # Errors
+///
+/// As [`render_into`].
 pub fn render_into_with(
     window: &mut Window,
     ctx: &mut Context,
@@ -192,6 +203,16 @@ pub type TileObserver<'a> = &'a (dyn Fn(&Tile, usize, usize) + Sync);
 /// `window` shows the tiles as they come, then shows the whole image. Headless, it just
 /// renders. For renders that are not a context's (the C API renders a frozen scene without
 /// holding its lock).
+///
+/// # Errors
+///
+/// The error `render` returns. The window then shows what it showed before, with any tiles
+/// that finished before the error (headless, nothing changes).
+///
+/// # Panics
+///
+/// When `render` panics: the panic goes on on the caller's thread, once the window has its
+/// buffer back.
 pub fn render_showing(
     window: &mut Window,
     on_tile: TileObserver,

@@ -19,8 +19,15 @@ const NORMALS: [DVec2; 4] = [
 ];
 
 impl Aabb {
-    /// The box between two corners; fails when it is empty in either axis, not finite, or
-    /// outside the supported range ([`crate::in_range`]).
+    /// The box between two corners.
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order:
+    /// - [`ShapeError::NotFinite`] when a coordinate of `min` or `max` is not finite;
+    /// - [`ShapeError::OutOfRange`] when one is outside the supported range
+    ///   ([`crate::in_range`]);
+    /// - [`ShapeError::ZeroArea`] unless `max.x > min.x` and `max.y > min.y`.
     pub fn new(min: DVec2, max: DVec2) -> Result<Self, ShapeError> {
         if !min.is_finite() || !max.is_finite() {
             return Err(ShapeError::NotFinite);

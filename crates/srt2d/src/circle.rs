@@ -13,8 +13,15 @@ pub struct Circle {
 }
 
 impl Circle {
-    /// A circle; fails for a radius that is not positive and finite, a non-finite centre, or
-    /// either outside the supported range ([`crate::in_range`]).
+    /// A circle.
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order:
+    /// - [`ShapeError::NotFinite`] when `radius` or a coordinate of `center` is not finite;
+    /// - [`ShapeError::OutOfRange`] when one is outside the supported range
+    ///   ([`crate::in_range`]);
+    /// - [`ShapeError::ZeroArea`] when `radius` is not positive.
     pub fn new(center: DVec2, radius: f64) -> Result<Self, ShapeError> {
         if !center.is_finite() || !radius.is_finite() {
             return Err(ShapeError::NotFinite);

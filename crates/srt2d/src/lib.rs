@@ -121,9 +121,16 @@ impl Ray2 {
         self.origin + self.dir * t
     }
 
-    /// Whether the ray can hit something: finite origin and direction, direction not zero,
-    /// every coordinate in the supported range. Every cast of a ray that fails this returns
-    /// `None` and appends no crossings.
+    /// Whether the ray can hit something. Every cast of a ray that fails this returns `None`
+    /// and appends no crossings.
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order:
+    /// - [`RayError::NotFinite`] when a coordinate of the origin or direction is not finite;
+    /// - [`RayError::ZeroDirection`] when the direction is zero;
+    /// - [`RayError::OutOfRange`] when a coordinate is outside the supported range
+    ///   ([`in_range`]).
     pub fn validate(&self) -> Result<(), RayError> {
         if !self.origin.is_finite() || !self.dir.is_finite() {
             Err(RayError::NotFinite)

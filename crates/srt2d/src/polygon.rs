@@ -39,10 +39,21 @@ pub struct Polygon {
 pub const SIMPLICITY_CHECK_LIMIT: usize = 4096;
 
 impl Polygon {
-    /// A polygon through `vertices`. Fails for fewer than 3, non-finite ones, coordinates
-    /// outside the supported range ([`crate::in_range`]), a zero-length edge or zero area
-    /// (relative to the polygon's size: 1e-12 of its extent, squared for area), or crossing
-    /// edges (checked up to 4096 vertices, `SIMPLICITY_CHECK_LIMIT`, exactly).
+    /// A polygon through `vertices`, in either winding.
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order:
+    /// - [`ShapeError::TooFewVertices`] for fewer than 3 vertices;
+    /// - [`ShapeError::NotFinite`] when a coordinate is not finite;
+    /// - [`ShapeError::OutOfRange`] when one is outside the supported range
+    ///   ([`crate::in_range`]);
+    /// - [`ShapeError::ZeroLength`] when all vertices are equal or an edge (the closing one
+    ///   too) is not longer than 1e-12 of the polygon's extent (the larger side of its
+    ///   bounding box);
+    /// - [`ShapeError::ZeroArea`] when the area is not more than 1e-12 of the extent squared;
+    /// - [`ShapeError::SelfIntersecting`] when two edges cross, tested exactly, only for up to
+    ///   4096 vertices (`SIMPLICITY_CHECK_LIMIT`; a larger polygon is not checked).
     pub fn new(vertices: &[DVec2]) -> Result<Self, ShapeError> {
         let n = vertices.len();
         if n < 3 {

@@ -20,9 +20,16 @@ pub struct Segment {
 }
 
 impl Segment {
-    /// The segment from `a` to `b`. Fails for non-finite ends, ends outside the supported
-    /// range ([`crate::in_range`]), or ends closer than a few units of rounding of their
-    /// coordinates (a zero-length segment).
+    /// The segment from `a` to `b`.
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order:
+    /// - [`ShapeError::NotFinite`] when a coordinate of `a` or `b` is not finite;
+    /// - [`ShapeError::OutOfRange`] when one is outside the supported range
+    ///   ([`crate::in_range`]);
+    /// - [`ShapeError::ZeroLength`] when `|b − a|` is not more than `8 · f64::EPSILON` times
+    ///   the largest coordinate magnitude of the two ends (zero length up to rounding).
     pub fn new(a: DVec2, b: DVec2) -> Result<Self, ShapeError> {
         if !a.is_finite() || !b.is_finite() {
             return Err(ShapeError::NotFinite);

@@ -174,6 +174,10 @@ pub struct RenderOutput {
 }
 
 /// Renders the scene.
+///
+/// # Errors
+///
+/// As [`render_with`].
 pub fn render(scene: &Scene, settings: &RenderSettings) -> Result<RenderOutput, RenderError> {
     render_with(scene, settings, &|_: &Tile, _: usize, _: usize| {})
 }
@@ -186,6 +190,22 @@ pub const MAX_SIDE: u32 = 1 << 15;
 
 /// Renders the scene, calling `on_tile(tile, done, total)` from the worker threads as each
 /// tile finishes (for progress bars and windows).
+///
+/// # Errors
+///
+/// Checked before any tracing:
+/// - [`RenderError::BadSize`] when `settings.width` or `settings.height` is 0 or their product
+///   exceeds [`MAX_PIXELS`].
+/// - [`RenderError::SingularCamera`] when the inverse of the lens matrix times the inverse
+///   pose is not finite (a singular pose or lens).
+/// - [`RenderError::OutOfMemory`] (with the frame buffer's bytes) when the frame buffer or the
+///   tile list cannot be had.
+/// - [`RenderError::Threads`] when `settings.threads` is nonzero and rayon cannot build a pool
+///   of that many threads.
+///
+/// During the render, [`RenderError::OutOfMemory`] when a tile's pixel buffer cannot be had;
+/// the render stops and no image is returned. `on_tile` has then been called for the tiles
+/// that finished.
 pub fn render_with(
     scene: &Scene,
     settings: &RenderSettings,

@@ -486,6 +486,20 @@ mod tests {
     use super::*;
 
     #[test]
+    fn a_pixel_past_the_row_is_refused_not_taken_from_the_next_row() {
+        let mut img = Image::new(2, 2, [0.0; 4]);
+        img.set_pixel(1, 1, [1.0; 4]);
+        assert_eq!(img.pixel(1, 1), [1.0; 4]);
+        let past_row = std::panic::catch_unwind(|| img.pixel(2, 0));
+        assert!(past_row.is_err(), "(2, 0) would be (0, 1) by index");
+        let below = std::panic::catch_unwind(|| img.pixel(0, 2));
+        assert!(below.is_err());
+        let mut copy = img.clone();
+        let set = std::panic::catch_unwind(move || copy.set_pixel(2, 1, [0.5; 4]));
+        assert!(set.is_err());
+    }
+
+    #[test]
     fn quantize_and_srgb() {
         assert_eq!(quantize(-1.0), 0);
         assert_eq!(quantize(2.0), 255);

@@ -60,6 +60,11 @@ pub use world::{Control, Shape2, World};
 
 use glam::{DAffine2, DVec2};
 
+/// A length not above this times a shape's scale (a segment's largest coordinate magnitude, a
+/// polygon's extent), or an area not above it times the scale squared, is zero up to the
+/// rounding of the subtraction that made it: such a segment, edge or polygon is refused.
+pub const MIN_RELATIVE_SIZE: f64 = 8.0 * f64::EPSILON;
+
 /// The smallest magnitude of a non-zero coordinate, radius or direction component: 2^-400.
 pub const MIN_MAGNITUDE: f64 = f64::from_bits((1023 - 400) << 52);
 

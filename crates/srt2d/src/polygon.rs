@@ -49,9 +49,10 @@ impl Polygon {
     /// - [`ShapeError::OutOfRange`] when one is outside the supported range
     ///   ([`crate::in_range`]);
     /// - [`ShapeError::ZeroLength`] when all vertices are equal or an edge (the closing one
-    ///   too) is not longer than 1e-12 of the polygon's extent (the larger side of its
-    ///   bounding box);
-    /// - [`ShapeError::ZeroArea`] when the area is not more than 1e-12 of the extent squared;
+    ///   too) is not longer than [`crate::MIN_RELATIVE_SIZE`] times the polygon's extent (the
+    ///   larger side of its bounding box);
+    /// - [`ShapeError::ZeroArea`] when twice the area is not more than
+    ///   [`crate::MIN_RELATIVE_SIZE`] times the extent squared;
     /// - [`ShapeError::SelfIntersecting`] when two edges cross, tested exactly, only for up to
     ///   4096 vertices (`SIMPLICITY_CHECK_LIMIT`; a larger polygon is not checked).
     pub fn new(vertices: &[DVec2]) -> Result<Self, ShapeError> {
@@ -80,14 +81,14 @@ impl Polygon {
         let unit = f64::from_bits(size.to_bits() & (0x7ff << 52));
         let size = size / unit;
         let edge = |i: usize| (vertices[(i + 1) % n] - vertices[i]) / unit;
-        if (0..n).any(|i| !(edge(i).length() > 1e-12 * size)) {
+        if (0..n).any(|i| !(edge(i).length() > crate::MIN_RELATIVE_SIZE * size)) {
             return Err(ShapeError::ZeroLength);
         }
         let origin = vertices[0];
         let twice_area: f64 = (1..n - 1)
             .map(|i| ((vertices[i] - origin) / unit).perp_dot((vertices[i + 1] - origin) / unit))
             .sum();
-        if !(twice_area.abs() > 1e-12 * size * size) {
+        if !(twice_area.abs() > crate::MIN_RELATIVE_SIZE * size * size) {
             return Err(ShapeError::ZeroArea);
         }
         if n <= SIMPLICITY_CHECK_LIMIT && !is_simple(vertices) {
@@ -245,6 +246,17 @@ mod tests {
             v(-2.0, 2.0),
         ])
         .unwrap()
+    }
+
+    #[test]
+    fn a_sliver_is_a_polygon_and_rounding_noise_is_not() {
+        // Twice the area 1e-13 of the extent squared: thin, but far above rounding.
+        let sliver = Polygon::new(&[v(0.0, 0.0), v(1.0, 0.0), v(0.5, 1e-13)]).unwrap();
+        let hit = sliver.cast(&Ray2::new(v(0.5, -1.0), v(0.0, 1.0))).unwrap();
+        assert_eq!((hit.t, hit.edge), (1.0, Some(0)));
+        // A third vertex off the line by a few ulps of the extent is zero area.
+        let flat = [v(0.0, 0.0), v(1.0, 0.0), v(0.5, 2.0 * f64::EPSILON)];
+        assert_eq!(Polygon::new(&flat).err(), Some(ShapeError::ZeroArea));
     }
 
     #[test]

@@ -28,7 +28,7 @@ impl Segment {
     /// - [`ShapeError::NotFinite`] when a coordinate of `a` or `b` is not finite;
     /// - [`ShapeError::OutOfRange`] when one is outside the supported range
     ///   ([`crate::in_range`]);
-    /// - [`ShapeError::ZeroLength`] when `|b − a|` is not more than `8 · f64::EPSILON` times
+    /// - [`ShapeError::ZeroLength`] when `|b − a|` is not more than [`crate::MIN_RELATIVE_SIZE`] times
     ///   the largest coordinate magnitude of the two ends (zero length up to rounding).
     pub fn new(a: DVec2, b: DVec2) -> Result<Self, ShapeError> {
         if !a.is_finite() || !b.is_finite() {
@@ -39,7 +39,7 @@ impl Segment {
         }
         let d = b - a;
         let scale = a.abs().max(b.abs()).max_element();
-        if !(d.length() > 8.0 * f64::EPSILON * scale) || d == DVec2::ZERO {
+        if !(d.length() > crate::MIN_RELATIVE_SIZE * scale) || d == DVec2::ZERO {
             return Err(ShapeError::ZeroLength);
         }
         let u = d.normalize();

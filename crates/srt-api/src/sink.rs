@@ -6,7 +6,7 @@ use crate::{ApiResult, Context};
 use srt_core::light::Light;
 use srt_core::material::Material;
 use srt_core::math::{Real, Rgba, Vec3, Vec4};
-use srt_core::shape::TriangleAttributes;
+use srt_core::shape::{MeshData, TriangleAttributes};
 use srt_core::texture::Texture;
 
 /// The part of [`Context`]'s API that scene loaders drive. Each method means what the
@@ -79,6 +79,38 @@ pub trait SceneSink {
     /// ([`Context::create_triangle`]); `InvalidValue` for a degenerate one.
     fn create_triangle(&mut self, vertices: [Vec3; 3], attributes: TriangleAttributes)
         -> ApiResult;
+    /// A triangle mesh: shared vertices with optional per-vertex normals and texture
+    /// coordinates, and index triples ([`Context::create_mesh`]). Returns the indices of the
+    /// degenerate triangles left out (not an error); `InvalidValue`, with nothing made, for an
+    /// index out of range or normals or uvs that are not one per position.
+    ///
+    /// The provided method makes one [`SceneSink::create_triangle`] per triangle (for sinks
+    /// that only look at triangles, such as a test's recorder); a sink in front of a `Context`
+    /// forwards it to [`Context::create_mesh`], which stores the mesh as one.
+    fn create_mesh(&mut self, mesh: &MeshData) -> ApiResult<Vec<usize>> {
+        let n = mesh.positions.len();
+        if mesh.triangles.iter().flatten().any(|&i| i as usize >= n)
+            || mesh.normals.as_ref().is_some_and(|v| v.len() != n)
+            || mesh.uvs.as_ref().is_some_and(|v| v.len() != n)
+        {
+            return Err(crate::ApiError::InvalidValue);
+        }
+        let mut dropped = Vec::new();
+        for (k, t) in mesh.triangles.iter().enumerate() {
+            let at = |i: u32| i as usize;
+            let attributes = TriangleAttributes {
+                normals: mesh.normals.as_ref().map(|v| t.map(|i| v[at(i)])),
+                uvs: mesh.uvs.as_ref().map(|v| t.map(|i| v[at(i)])),
+            };
+            if self
+                .create_triangle(t.map(|i| mesh.positions[at(i)]), attributes)
+                .is_err()
+            {
+                dropped.push(k);
+            }
+        }
+        Ok(dropped)
+    }
     /// Adds a texture and returns its id, for the material's texture
     /// ([`Context::create_texture`]); textures outlive scenes.
     fn create_texture(&mut self, texture: Texture) -> ApiResult<u32>;
@@ -155,6 +187,9 @@ impl SceneSink for Context {
         attributes: TriangleAttributes,
     ) -> ApiResult {
         Context::create_triangle(self, vertices, attributes)
+    }
+    fn create_mesh(&mut self, mesh: &MeshData) -> ApiResult<Vec<usize>> {
+        Context::create_mesh(self, mesh)
     }
     fn create_texture(&mut self, texture: Texture) -> ApiResult<u32> {
         Context::create_texture(self, texture)

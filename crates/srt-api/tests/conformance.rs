@@ -211,7 +211,7 @@ fn shapes_outside_a_scene_and_nesting_are_invalid_operations() {
     }
     ctx.end().unwrap(); // one triangle; the fourth vertex is dropped, as in GL
     let scene = ctx.end_scene().unwrap();
-    assert_eq!(scene.shapes().len(), 1);
+    assert_eq!(scene.primitive_count(), 1);
     assert_eq!(ctx.begin_code(0x9999), Err(ApiError::InvalidEnum));
 }
 
@@ -233,8 +233,10 @@ fn begin_end_builds_triangles_quads_and_polygons() {
     }
     ctx.end().unwrap();
     let scene = ctx.end_scene().unwrap();
-    assert_eq!(scene.shapes().len(), 3);
+    // The quad's two triangles are a mesh; the polygon is the one shape.
+    assert_eq!(scene.primitive_count(), 3);
+    assert_eq!(scene.meshes().triangle_count(), 2);
     // The polygon took the modelview at its vertices: it lies at z = -2.
-    let b = scene.shapes()[2].bounds();
+    let b = scene.shapes()[0].bounds();
     assert_eq!((b.min.z, b.max.z), (-2.0, -2.0));
 }

@@ -35,6 +35,7 @@ pub fn gather(scene: &Scene, rays: RayCounts, width: u32, height: u32) -> Stats 
             Shape::Cone(_) => 4,
         }] += 1;
     }
+    shapes[3] += scene.meshes().triangle_count();
     let (mut tests, mut count) = (0u64, 0u64);
     if let Some(generator) = scene.camera().ray_generator(width, height) {
         for y in 0..height {

@@ -134,6 +134,9 @@ impl SceneSink for Overriding<'_> {
     fn create_triangle(&mut self, v: [Vec3; 3], attributes: TriangleAttributes) -> ApiResult {
         self.ctx.create_triangle(v, attributes)
     }
+    fn create_mesh(&mut self, mesh: &srt_core::shape::MeshData) -> ApiResult<Vec<usize>> {
+        self.ctx.create_mesh(mesh)
+    }
     fn create_texture(&mut self, texture: Texture) -> ApiResult<u32> {
         self.ctx.create_texture(texture)
     }

@@ -18,7 +18,8 @@
 //! let centre = out.image.pixel(16, 12);
 //! assert!(centre[0] > 0.5); // lit by GL's default light 0
 //! ```
-#![forbid(unsafe_code)]
+// `unsafe` only in `accel::simd` (SIMD loads and stores), allowed there alone.
+#![deny(unsafe_code)]
 #![warn(missing_docs)]
 // `Real` is f32 or f64 by feature, so a cast that is a no-op in one precision is needed in the other.
 #![allow(clippy::unnecessary_cast)]

@@ -1,5 +1,11 @@
-//! The immutable scene: shapes with their materials, lights, camera and background, and the
-//! BVH built over them when the scene is made.
+//! The immutable scene: shapes and triangle meshes with their materials, lights, camera and
+//! background, and the BVH built over them when the scene is made.
+//!
+//! **Primitive ids.** The queries name a *primitive*: ids `0..shapes().len()` are the shapes
+//! in creation order, and the ids after them are the triangles of the meshes
+//! ([`SceneParts::meshes`]), in the order the meshes were added and, within a mesh, in the
+//! order of its triangles. [`Scene::surface`] and [`Scene::material`] take such an id. Of two
+//! hits at the same `t`, the lower id wins, in the BVH as in the list.
 //!
 //! ```
 //! use srt_core::math::{Real, Ray, Transform, Vec3};
@@ -18,8 +24,9 @@ use crate::accel::{list, Bvh, Visit};
 use crate::camera::Camera;
 use crate::light::Light;
 use crate::material::Material;
+use crate::math::Transform;
 use crate::math::{Aabb, Ray, Real, Rgba, Vec3};
-use crate::shape::Shape;
+use crate::shape::{InvalidShape, MeshData, Meshes, Shape, SurfacePoint};
 use crate::texture::Texture;
 
 /// Everything a scene is made of, before the BVH is built.
@@ -43,6 +50,8 @@ pub struct SceneParts {
     pub lighting: bool,
     /// The textures materials refer to.
     pub textures: Vec<std::sync::Arc<Texture>>,
+    /// The triangle meshes, each with its material index.
+    pub meshes: Meshes,
 }
 
 impl Default for SceneParts {
@@ -57,6 +66,7 @@ impl Default for SceneParts {
             ambient: Rgba::new(0.0, 0.0, 0.0, 1.0),
             lighting: true,
             textures: Vec::new(),
+            meshes: Meshes::default(),
         }
     }
 }
@@ -76,6 +86,17 @@ impl SceneParts {
         self.shape_materials.push(material);
         (self.shapes.len() - 1) as u32
     }
+
+    /// Adds a triangle mesh placed by `modelview` with a material index; returns the indices
+    /// (in `mesh.triangles`) of the degenerate triangles left out ([`Meshes::add`]).
+    pub fn add_mesh(
+        &mut self,
+        modelview: &Transform,
+        mesh: &MeshData,
+        material: u32,
+    ) -> Result<Vec<usize>, InvalidShape> {
+        self.meshes.add(modelview, mesh, material)
+    }
 }
 
 /// Why [`Scene::new`] refused its parts.
@@ -88,14 +109,14 @@ pub enum SceneError {
         /// The number of material indices.
         materials: usize,
     },
-    /// A shape refers to a material that is not in `materials`.
+    /// A shape or mesh triangle refers to a material that is not in `materials`.
     UnknownMaterial {
-        /// The shape's id.
+        /// The primitive's id (shapes first, then mesh triangles).
         shape: usize,
         /// The material index it names.
         material: u32,
     },
-    /// More shapes than a `u32` id can name.
+    /// More primitives (shapes and mesh triangles) than a `u32` id can name.
     TooManyShapes(usize),
 }
 
@@ -110,7 +131,9 @@ impl std::fmt::Display for SceneError {
                 f,
                 "shape {shape} names material {material}, which does not exist"
             ),
-            SceneError::TooManyShapes(n) => write!(f, "{n} shapes are more than a u32 can name"),
+            SceneError::TooManyShapes(n) => {
+                write!(f, "{n} shapes and triangles are more than a u32 can name")
+            }
         }
     }
 }
@@ -124,6 +147,17 @@ pub struct Scene {
     bvh: Bvh,
 }
 
+/// The bytes a scene's geometry takes, for statistics.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SceneMemory {
+    /// The shapes (their enum, and what they box).
+    pub shapes: usize,
+    /// The mesh store: vertices, normals, uvs, index triples.
+    pub meshes: usize,
+    /// The BVH: nodes and primitive indices.
+    pub bvh: usize,
+}
+
 impl Scene {
     /// Freezes the parts and builds the BVH. The parts are checked first (in release builds
     /// too), so a scene that exists can always be rendered: one material index per shape, each
@@ -133,8 +167,12 @@ impl Scene {
         if shapes != materials {
             return Err(SceneError::MaterialCount { shapes, materials });
         }
-        if u32::try_from(shapes).is_err() {
-            return Err(SceneError::TooManyShapes(shapes));
+        let triangles = parts.meshes.triangle_count();
+        if shapes
+            .checked_add(triangles)
+            .is_none_or(|n| u32::try_from(n).is_err())
+        {
+            return Err(SceneError::TooManyShapes(shapes.saturating_add(triangles)));
         }
         if let Some((shape, &material)) = parts
             .shape_materials
@@ -144,7 +182,30 @@ impl Scene {
         {
             return Err(SceneError::UnknownMaterial { shape, material });
         }
-        let bounds: Vec<Aabb> = parts.shapes.iter().map(Shape::bounds).collect();
+        if parts
+            .meshes
+            .materials()
+            .any(|m| m as usize >= parts.materials.len())
+        {
+            let (shape, material) = (0..triangles as u32)
+                .map(|t| (t, parts.meshes.material(t)))
+                .find(|&(_, m)| m as usize >= parts.materials.len())
+                .map_or((shapes, u32::MAX), |(t, m)| (shapes + t as usize, m));
+            return Err(SceneError::UnknownMaterial { shape, material });
+        }
+        let mut bounds: Vec<Aabb> = Vec::with_capacity(shapes + triangles);
+        bounds.extend(parts.shapes.iter().map(Shape::bounds));
+        let meshes = &parts.meshes;
+        if triangles >= 4096 {
+            use rayon::prelude::*;
+            bounds.par_extend(
+                (0..triangles as u32)
+                    .into_par_iter()
+                    .map(|t| meshes.bounds(t)),
+            );
+        } else {
+            bounds.extend((0..triangles as u32).map(|t| meshes.bounds(t)));
+        }
         let bvh = Bvh::build(&bounds);
         Ok(Self { parts, bvh })
     }
@@ -154,18 +215,80 @@ impl Scene {
         &self.parts
     }
 
-    /// The shapes.
+    /// The shapes (primitive ids `0..shapes().len()`).
     pub fn shapes(&self) -> &[Shape] {
         &self.parts.shapes
     }
 
-    /// The material of shape `id`.
-    #[inline]
-    pub fn material(&self, id: u32) -> &Material {
-        &self.parts.materials[self.parts.shape_materials[id as usize] as usize]
+    /// The triangle meshes (primitive ids from `shapes().len()` on).
+    pub fn meshes(&self) -> &Meshes {
+        &self.parts.meshes
     }
 
-    /// The material of shape `id` with its texture applied at `uv` (GL's MODULATE of the
+    /// The number of primitives: shapes and mesh triangles.
+    pub fn primitive_count(&self) -> usize {
+        self.parts.shapes.len() + self.parts.meshes.triangle_count()
+    }
+
+    /// The bytes the geometry and the BVH take.
+    pub fn memory(&self) -> SceneMemory {
+        let shapes = self.parts.shapes.len() * std::mem::size_of::<Shape>()
+            + self.parts.shape_materials.len() * 4;
+        SceneMemory {
+            shapes,
+            meshes: self.parts.meshes.memory_bytes(),
+            bvh: self.bvh.memory_bytes(),
+        }
+    }
+
+    /// The material of primitive `id` (a shape or a mesh triangle).
+    #[inline]
+    pub fn material(&self, id: u32) -> &Material {
+        let s = self.parts.shapes.len();
+        let m = if (id as usize) < s {
+            self.parts.shape_materials[id as usize]
+        } else {
+            self.parts.meshes.material(id - s as u32)
+        };
+        &self.parts.materials[m as usize]
+    }
+
+    /// The shading point of primitive `id` for the hit at `t` that [`Scene::intersect`]
+    /// returned for this ray.
+    pub fn surface(&self, id: u32, ray: &Ray, t: Real) -> SurfacePoint {
+        let s = self.parts.shapes.len();
+        if (id as usize) < s {
+            self.parts.shapes[id as usize].surface(ray, t)
+        } else {
+            self.parts.meshes.surface(id - s as u32, ray, t)
+        }
+    }
+
+    /// The nearest hit of primitive `id` in `(t_min, t_max)`.
+    #[inline]
+    fn hit(&self, id: u32, ray: &Ray, t_min: Real, t_max: Real) -> Option<Real> {
+        let s = self.parts.shapes.len();
+        if (id as usize) < s {
+            self.parts.shapes[id as usize].intersect(ray, t_min, t_max)
+        } else {
+            self.parts
+                .meshes
+                .intersect(id - s as u32, ray, t_min, t_max)
+        }
+    }
+
+    /// How many times primitive `id` crosses the ray in `(t_min, t_max)`.
+    #[inline]
+    fn crossings(&self, id: u32, ray: &Ray, t_min: Real, t_max: Real) -> u32 {
+        let s = self.parts.shapes.len();
+        if (id as usize) < s {
+            self.parts.shapes[id as usize].crossings(ray, t_min, t_max)
+        } else {
+            u32::from(self.hit(id, ray, t_min, t_max).is_some())
+        }
+    }
+
+    /// The material of primitive `id` with its texture applied at `uv` (GL's MODULATE of the
     /// ambient and diffuse colours, alpha included).
     #[inline]
     pub fn material_at(&self, id: u32, uv: crate::math::Vec2) -> Material {
@@ -183,7 +306,7 @@ impl Scene {
         &self.parts.camera
     }
 
-    /// The bounds of all shapes.
+    /// The bounds of all primitives.
     pub fn bounds(&self) -> Aabb {
         self.bvh.bounds()
     }
@@ -206,27 +329,24 @@ impl Scene {
         t_max: Real,
         tests: &mut u64,
     ) -> Option<(u32, Real)> {
-        let shapes = &self.parts.shapes;
         self.bvh.closest(ray, t_min, t_max, |i, limit| {
             *tests += 1;
-            shapes[i as usize].intersect(ray, t_min, limit)
+            self.hit(i, ray, t_min, limit)
         })
     }
 
-    /// Closest hit through the BVH: the shape id and `t` in `(t_min, t_max)`.
+    /// Closest hit through the BVH: the primitive id (see the module docs: a shape, or a
+    /// mesh triangle after the shapes) and `t` in `(t_min, t_max)`.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
-        let shapes = &self.parts.shapes;
-        self.bvh.closest(ray, t_min, t_max, |i, limit| {
-            shapes[i as usize].intersect(ray, t_min, limit)
-        })
+        self.bvh
+            .closest(ray, t_min, t_max, |i, limit| self.hit(i, ray, t_min, limit))
     }
 
-    /// Closest hit by testing every shape: the reference the BVH is tested against.
+    /// Closest hit by testing every primitive: the reference the BVH is tested against.
     pub fn intersect_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
-        let shapes = &self.parts.shapes;
-        list::closest(shapes.len(), t_max, |i, limit| {
-            shapes[i as usize].intersect(ray, t_min, limit)
+        list::closest(self.primitive_count(), t_max, |i, limit| {
+            self.hit(i, ray, t_min, limit)
         })
     }
 
@@ -237,7 +357,7 @@ impl Scene {
     #[inline]
     pub fn transmittance(&self, ray: &Ray, t_min: Real, t_max: Real) -> Vec3 {
         let mut factor = Vec3::ONE;
-        self.bvh.visit(ray, t_min, t_max, |i| {
+        self.bvh.visit_ordered(ray, t_min, t_max, |i| {
             self.pass(i, ray, t_min, t_max, &mut factor)
         });
         factor
@@ -246,17 +366,17 @@ impl Scene {
     /// [`Scene::transmittance`] by testing every shape.
     pub fn transmittance_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Vec3 {
         let mut factor = Vec3::ONE;
-        list::visit_all(self.parts.shapes.len(), |i| {
+        list::visit_all(self.primitive_count(), |i| {
             self.pass(i, ray, t_min, t_max, &mut factor)
         });
         factor
     }
 
-    /// Whether anything blocks the ray in `(t_min, t_max)` (any hit, transmitting or not).
+    /// Whether anything blocks the ray in `(t_min, t_max)` (any hit, transmitting or not):
+    /// the BVH stops at the first hit it meets.
     pub fn occluded(&self, ray: &Ray, t_min: Real, t_max: Real) -> bool {
-        let shapes = &self.parts.shapes;
         self.bvh.visit(ray, t_min, t_max, |i| {
-            if shapes[i as usize].occluded(ray, t_min, t_max) {
+            if self.hit(i, ray, t_min, t_max).is_some() {
                 Visit::Stop
             } else {
                 Visit::Continue
@@ -266,17 +386,16 @@ impl Scene {
 
     #[inline]
     fn pass(&self, i: u32, ray: &Ray, t_min: Real, t_max: Real, factor: &mut Vec3) -> Visit {
-        let shape = &self.parts.shapes[i as usize];
         let m = self.material(i);
         let t = m.transmission_weight().min(Vec3::ONE);
         if m.transmission <= 0.0 || t == Vec3::ZERO {
-            if shape.occluded(ray, t_min, t_max) {
+            if self.hit(i, ray, t_min, t_max).is_some() {
                 *factor = Vec3::ZERO;
                 return Visit::Stop;
             }
             return Visit::Continue;
         }
-        let n = shape.crossings(ray, t_min, t_max);
+        let n = self.crossings(i, ray, t_min, t_max);
         if n > 0 {
             let n = n as i32;
             *factor *= Vec3::new(t.x.powi(n), t.y.powi(n), t.z.powi(n));
@@ -340,7 +459,10 @@ mod tests {
             parts.add_shape(Shape::Sphere(s.unwrap()), m);
         }
         let scene = Scene::new(parts).unwrap();
-        assert!(scene.bvh_depth() >= 3, "8 leaves need at least 3 levels");
+        assert!(
+            scene.bvh_depth() >= 1,
+            "8 leaves need two levels of 4-wide nodes"
+        );
         assert!(scene.bvh_depth() < scene.bvh_nodes());
         let mut tests = 0;
         let ray = Ray::new(Vec3::new(0.0, 0.0, 5.0), Vec3::new(0.0, 0.0, -1.0));

@@ -1,12 +1,17 @@
 //! The BVH agrees with the plain list on closest hits and shadow queries, for random rays in
 //! random scenes of every shape kind, including coincident shapes (copies) and touching ones
-//! (cubes sharing faces), where the closest hit is a tie that must go to the lowest id.
+//! (cubes sharing faces), where the closest hit is a tie that must go to the lowest id; and
+//! with triangle meshes among the shapes (copies of a mesh are coincident triangles), so
+//! the 4-wide nodes, their leaf ranges, the nearest-first walk (closest hit, shadows through
+//! glass) and the any-hit walk with its early exit (opaque shadows) are all compared.
 
 use proptest::prelude::*;
 use srt_core::material::Material;
 use srt_core::math::{Mat4, Ray, Real, Transform, Vec3};
 use srt_core::scene::{Scene, SceneParts};
-use srt_core::shape::{Cone, OrientedBox, Polygon, Shape, Sphere, Triangle, TriangleAttributes};
+use srt_core::shape::{
+    Cone, MeshData, OrientedBox, Polygon, Shape, Sphere, Triangle, TriangleAttributes,
+};
 
 fn v3() -> impl Strategy<Value = Vec3> {
     (
@@ -159,6 +164,93 @@ proptest! {
             let a = scene.intersect(&ray, 0.0, Real::INFINITY);
             let b = scene.intersect_reference(&ray, 0.0, Real::INFINITY);
             prop_assert_eq!(a, b, "closest hit differs for {:?}", ray);
+        }
+    }
+}
+
+/// A bumpy n×n grid of triangles from corner `c` along `a` and `b`, some corners duplicated
+/// (so there are degenerate triangles to leave out) when `pinch` is set.
+fn mesh() -> impl Strategy<Value = MeshData> {
+    (
+        v3(),
+        small(),
+        small(),
+        1..7u32,
+        prop::collection::vec(-0.5..0.5 as Real, 64),
+        any::<bool>(),
+    )
+        .prop_map(|(c, a, b, n, bumps, pinch)| {
+            let (a, b) = (a * 3.0, b * 3.0);
+            let up = a.cross(b).normalize_or_zero();
+            let mut d = MeshData::default();
+            for y in 0..=n {
+                for x in 0..=n {
+                    let k = (y * (n + 1) + x) as usize;
+                    let (fx, fy) = (x as Real / n as Real, y as Real / n as Real);
+                    d.positions.push(c + a * fx + b * fy + up * bumps[k % 64]);
+                }
+            }
+            for y in 0..n {
+                for x in 0..n {
+                    let i = y * (n + 1) + x;
+                    d.triangles.push([i, i + 1, i + n + 2]);
+                    d.triangles
+                        .push([i, i + n + 2, if pinch { i } else { i + n + 1 }]);
+                }
+            }
+            d
+        })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 128, ..ProptestConfig::default() })]
+
+    #[test]
+    fn meshes_agree_with_the_list(
+        shapes in prop::collection::vec(shape(), 0..40),
+        meshes in prop::collection::vec((mesh(), 0..3usize), 1..8),
+        transmissions in prop::collection::vec(prop_oneof![Just(0.0 as Real), 0.1..0.9 as Real], 48),
+        rays in prop::collection::vec((v3(), v3(), 0.5..30.0 as Real), 64),
+    ) {
+        let mut parts = SceneParts::default();
+        let mut t = transmissions.iter().cycle();
+        let mut material = |parts: &mut SceneParts| {
+            let t = *t.next().unwrap();
+            parts.add_material(Material {
+                transmission: t,
+                filter: Vec3::new(1.0, 0.5 + t * 0.5, t),
+                ..Material::default()
+            })
+        };
+        for s in shapes.into_iter().flatten() {
+            let m = material(&mut parts);
+            parts.add_shape(s, m);
+        }
+        for (d, copies) in &meshes {
+            for _ in 0..=*copies {
+                let m = material(&mut parts);
+                parts.add_mesh(&Transform::IDENTITY, d, m).unwrap();
+            }
+        }
+        let scene = Scene::new(parts).unwrap();
+        prop_assert!(scene.meshes().triangle_count() > 0);
+        for (o, target, t_max) in rays {
+            let dir = target - o;
+            if dir.length() < 1e-3 { continue; }
+            let ray = Ray::new(o, dir.normalize());
+            let a = scene.intersect(&ray, 0.0, Real::INFINITY);
+            let b = scene.intersect_reference(&ray, 0.0, Real::INFINITY);
+            prop_assert_eq!(a, b, "closest hit differs for {:?}", ray);
+            if let Some((id, t)) = a {
+                // The shading point is on the ray, at the hit.
+                let sp = scene.surface(id, &ray, t);
+                prop_assert!((sp.point - ray.at(t)).length() <= 1e-9 * (1.0 + t));
+            }
+            let sa = scene.transmittance(&ray, 0.0, t_max);
+            let sb = scene.transmittance_reference(&ray, 0.0, t_max);
+            prop_assert!((sa - sb).abs().max_element() <= 1e-5, "transmittance {} vs {}", sa, sb);
+            let occluded = scene.intersect_reference(&ray, 0.0, t_max).is_some();
+            prop_assert_eq!(scene.occluded(&ray, 0.0, t_max), occluded);
         }
     }
 }

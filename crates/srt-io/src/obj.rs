@@ -49,7 +49,7 @@ use crate::triangulate::ear_clip;
 use srt_api::SceneSink;
 use srt_core::material::Material;
 use srt_core::math::{Real, Rgba, Vec2, Vec3, Vec4};
-use srt_core::shape::TriangleAttributes;
+use srt_core::shape::MeshData;
 use srt_core::texture::{self, Texture, Wrap};
 use std::collections::{BTreeSet, HashMap};
 use std::path::{Path, PathBuf};
@@ -826,19 +826,11 @@ pub fn load_obj_with(
     let mut texture_ids: HashMap<usize, u32> = HashMap::new();
     let mut slots = textures.slots;
     let mut skipped = 0usize;
-    for f in &faces {
+    // Triangles go into a mesh until the material or the attributes change (or a polygon
+    // comes), so the shapes are made in the order of the faces.
+    let mut mesh = PendingMesh::default();
+    for (face, f) in faces.iter().enumerate() {
         let own = face_normal(f);
-        if f.material != current {
-            current = f.material;
-            let mut m = materials[current].1;
-            if let Some(slot) = materials[current].2 {
-                if let Some(t) = slots[slot].take() {
-                    texture_ids.insert(slot, sink.create_texture(t).map_err(api)?);
-                }
-                m.texture = texture_ids.get(&slot).copied();
-            }
-            sink.set_material(m).map_err(api)?;
-        }
         let corner_normal = |k: &Corner| -> Option<Vec3> {
             k.n.map(|i| normals[i]).or_else(|| {
                 let n = match cos_limit {
@@ -851,33 +843,50 @@ pub fn load_obj_with(
         };
         let has_normals = f.corners.iter().all(|k| corner_normal(k).is_some());
         let has_uvs = f.corners.iter().all(|k| k.t.is_some());
+        let key = (f.material, has_normals, has_uvs);
+        if mesh.key != Some(key) {
+            mesh.flush(sink, &mut report.shapes, &mut skipped);
+            mesh.key = Some(key);
+        }
+        if f.material != current {
+            current = f.material;
+            let mut m = materials[current].1;
+            if let Some(slot) = materials[current].2 {
+                if let Some(t) = slots[slot].take() {
+                    texture_ids.insert(slot, sink.create_texture(t).map_err(api)?);
+                }
+                m.texture = texture_ids.get(&slot).copied();
+            }
+            sink.set_material(m).map_err(api)?;
+        }
         let pts: Vec<Vec3> = f.corners.iter().map(|k| positions[k.v]).collect();
-        let triangle = |sink: &mut dyn SceneSink, idx: [usize; 3]| {
-            let attributes = TriangleAttributes {
-                normals: has_normals
-                    .then(|| idx.map(|i| corner_normal(&f.corners[i]).expect("checked"))),
-                uvs: has_uvs.then(|| idx.map(|i| uvs[f.corners[i].t.expect("checked")])),
-            };
-            sink.create_triangle(idx.map(|i| pts[i]), attributes)
-                .is_ok()
-        };
-        let made = if pts.len() == 3 {
-            usize::from(triangle(sink, [0, 1, 2]))
-        } else if pts.len() <= LARGE_FACE
-            && !has_normals
-            && !has_uvs
-            && sink.create_polygon(&pts).is_ok()
-        {
-            1
+        if pts.len() > 3 && pts.len() <= LARGE_FACE && !has_normals && !has_uvs {
+            mesh.flush(sink, &mut report.shapes, &mut skipped);
+            if sink.create_polygon(&pts).is_ok() {
+                report.shapes += 1;
+                continue;
+            }
+        }
+        let tris = if pts.len() == 3 {
+            vec![[0, 1, 2]]
         } else {
             ear_clip(&pts)
-                .into_iter()
-                .filter(|&t| triangle(sink, t))
-                .count()
         };
-        skipped += usize::from(made == 0);
-        report.shapes += made;
+        if tris.is_empty() {
+            skipped += 1;
+        }
+        for t in tris {
+            let corners = t.map(|i| {
+                let k = &f.corners[i];
+                let n = if has_normals { corner_normal(k) } else { None };
+                let uv = if has_uvs { k.t } else { None };
+                mesh.vertex(k.v, uv, n, &positions, &uvs)
+            });
+            mesh.data.triangles.push(corners);
+            mesh.faces.push(face);
+        }
     }
+    mesh.flush(sink, &mut report.shapes, &mut skipped);
     if skipped > 0 {
         report.warnings.push(Warning {
             loc: FileLoc {
@@ -889,4 +898,67 @@ pub fn load_obj_with(
         });
     }
     Ok(report)
+}
+
+/// The mesh being filled: its vertices (one per distinct position, uv and normal), its
+/// triangles and the face each came from.
+#[derive(Default)]
+struct PendingMesh {
+    /// (material, normals, uvs) of the faces in it.
+    key: Option<(usize, bool, bool)>,
+    data: MeshData,
+    faces: Vec<usize>,
+    vertices: HashMap<(usize, Option<usize>, Option<[u64; 3]>), u32>,
+}
+
+impl PendingMesh {
+    /// The index of the vertex with this position, uv index and normal, added if new.
+    fn vertex(
+        &mut self,
+        v: usize,
+        t: Option<usize>,
+        n: Option<Vec3>,
+        positions: &[Vec3],
+        uvs: &[Vec2],
+    ) -> u32 {
+        let bits = n.map(|n| [n.x, n.y, n.z].map(|c| c.to_bits() as u64));
+        let d = &mut self.data;
+        *self.vertices.entry((v, t, bits)).or_insert_with(|| {
+            d.positions.push(positions[v]);
+            if let Some(n) = n {
+                d.normals.get_or_insert_with(Vec::new).push(n);
+            }
+            if let Some(t) = t {
+                d.uvs.get_or_insert_with(Vec::new).push(uvs[t]);
+            }
+            (d.positions.len() - 1) as u32
+        })
+    }
+
+    /// Makes the mesh (if it has triangles) and starts an empty one. Counts the triangles
+    /// made and the faces of which none was.
+    fn flush(&mut self, sink: &mut dyn SceneSink, made: &mut usize, skipped: &mut usize) {
+        let pending = std::mem::take(self);
+        if pending.data.triangles.is_empty() {
+            return;
+        }
+        let n = pending.data.triangles.len();
+        let dropped = sink
+            .create_mesh(&pending.data)
+            .unwrap_or_else(|_| (0..n).collect());
+        *made += n - dropped.len();
+        // A face is skipped when all its triangles were dropped.
+        let mut left: HashMap<usize, usize> = HashMap::new();
+        for &f in &pending.faces {
+            *left.entry(f).or_default() += 1;
+        }
+        for k in dropped {
+            let f = pending.faces[k];
+            let c = left.entry(f).or_default();
+            *c -= 1;
+            if *c == 0 {
+                *skipped += 1;
+            }
+        }
+    }
 }

@@ -84,10 +84,7 @@ fn shading_normal_near_the_ridge(smooth_angle: Option<Real>) -> Vec3 {
     let ray = Ray::new(Vec3::new(0.3, 1.0, 0.05), Vec3::new(0.0, -1.0, 0.0));
     let (id, t) = scene.intersect(&ray, 0.0, Real::INFINITY).unwrap();
     assert_eq!(id, 0);
-    scene.shapes()[id as usize]
-        .surface(&ray, t)
-        .shading_normal
-        .normalize()
+    scene.surface(id, &ray, t).shading_normal.normalize()
 }
 
 #[test]

@@ -2,6 +2,7 @@
 //! (Mesa's `vbo_exec`).
 
 use super::*;
+use srt_core::shape::MeshData;
 
 /// One vertex between `begin` and `end`, with the modelview it was given under.
 #[derive(Clone, Copy, Debug)]
@@ -78,29 +79,25 @@ impl Context {
 
     /// Ends the primitive and creates its shapes. Triangles and quads (two triangles each) keep
     /// per-vertex normals and texture coordinates; a polygon without them becomes one planar
-    /// polygon, with them a fan of triangles (GL polygons are convex). `InvalidOperation` outside
-    /// `begin`/`end`; `InvalidValue` if a shape is degenerate (the others are still made).
+    /// polygon, with them a fan of triangles (GL polygons are convex). The triangles go into
+    /// meshes over the primitive's vertices (one mesh for each run of triangles with the same
+    /// attributes: normals on all three corners or not, uvs likewise), in order.
+    /// `InvalidOperation` outside `begin`/`end`; `InvalidValue` if a shape is degenerate (the
+    /// others are still made).
     pub fn end(&mut self) -> ApiResult {
         let Some((primitive, vertices)) = self.primitive.take() else {
             return self.check(Err(ApiError::InvalidOperation));
         };
+        let mut triangles: Vec<[usize; 3]> = Vec::new();
         let mut result = Ok(());
-        let mut triangle = |ctx: &mut Self, a: usize, b: usize, c: usize| {
-            let r = ctx.triangle_from(&vertices, [a, b, c]);
-            if result.is_ok() {
-                result = r;
-            }
-        };
         match primitive {
             Primitive::Triangles => {
-                for k in (0..vertices.len() / 3).map(|k| 3 * k) {
-                    triangle(self, k, k + 1, k + 2);
-                }
+                triangles.extend((0..vertices.len() / 3).map(|k| [3 * k, 3 * k + 1, 3 * k + 2]));
             }
             Primitive::Quads => {
                 for k in (0..vertices.len() / 4).map(|k| 4 * k) {
-                    triangle(self, k, k + 1, k + 2);
-                    triangle(self, k, k + 2, k + 3);
+                    triangles.push([k, k + 1, k + 2]);
+                    triangles.push([k, k + 2, k + 3]);
                 }
             }
             Primitive::Polygon => {
@@ -108,9 +105,7 @@ impl Context {
                     .iter()
                     .any(|v| v.normal.is_some() || v.uv.is_some());
                 if smooth {
-                    for k in 1..vertices.len().saturating_sub(1) {
-                        triangle(self, 0, k, k + 1);
-                    }
+                    triangles.extend((1..vertices.len().saturating_sub(1)).map(|k| [0, k, k + 1]));
                 } else {
                     let world: Vec<Vec3> = vertices
                         .iter()
@@ -128,28 +123,61 @@ impl Context {
                 }
             }
         }
+        if !triangles.is_empty() {
+            let r = self.meshes_from(&vertices, &triangles);
+            if result.is_ok() {
+                result = r;
+            }
+        }
         if let Err(e) = result {
             self.record_error(e);
         }
         result
     }
 
-    fn triangle_from(&mut self, v: &[PendingVertex], idx: [usize; 3]) -> ApiResult {
-        let p = idx.map(|i| v[i].transform.point(v[i].object));
-        let normals = idx
+    /// The triangles `idx` over the vertices `v`, as meshes in world space: one for each run
+    /// of triangles with the same attributes. `InvalidValue` if any was degenerate.
+    fn meshes_from(&mut self, v: &[PendingVertex], idx: &[[usize; 3]]) -> ApiResult {
+        let positions: Vec<Vec3> = v.iter().map(|p| p.transform.point(p.object)).collect();
+        let normals: Vec<Vec3> = v
             .iter()
-            .all(|&i| v[i].normal.is_some())
-            .then(|| idx.map(|i| v[i].transform.normal(v[i].normal.expect("checked"))));
-        let uvs = idx
-            .iter()
-            .all(|&i| v[i].uv.is_some())
-            .then(|| idx.map(|i| v[i].uv.expect("checked")));
-        self.add_shape(|_| {
-            Ok(Shape::Triangle(Triangle::new(
-                &Transform::IDENTITY,
-                p,
-                TriangleAttributes { normals, uvs },
-            )?))
-        })
+            .map(|p| p.normal.map_or(Vec3::Z, |n| p.transform.normal(n)))
+            .collect();
+        let uvs: Vec<Vec2> = v.iter().map(|p| p.uv.unwrap_or(Vec2::ZERO)).collect();
+        let key = |t: &[usize; 3]| {
+            (
+                t.iter().all(|&i| v[i].normal.is_some()),
+                t.iter().all(|&i| v[i].uv.is_some()),
+            )
+        };
+        let mut result = Ok(());
+        let mut start = 0;
+        while start < idx.len() {
+            let k = key(&idx[start]);
+            let end = start + idx[start..].iter().take_while(|t| key(t) == k).count();
+            let mesh = MeshData {
+                positions: positions.clone(),
+                normals: k.0.then(|| normals.clone()),
+                uvs: k.1.then(|| uvs.clone()),
+                triangles: idx[start..end]
+                    .iter()
+                    .map(|t| t.map(|i| i as u32))
+                    .collect(),
+            };
+            let r = self
+                .add_mesh(&Transform::IDENTITY, &mesh)
+                .and_then(|dropped| {
+                    if dropped.is_empty() {
+                        Ok(())
+                    } else {
+                        Err(ApiError::InvalidValue)
+                    }
+                });
+            if result.is_ok() {
+                result = r;
+            }
+            start = end;
+        }
+        result
     }
 }

@@ -1,6 +1,7 @@
 //! Scene building: begin and end a scene, the shape calls, render.
 
 use super::*;
+use srt_core::shape::MeshData;
 
 impl Context {
     /// Starts a scene; `InvalidOperation` if one is already begun.
@@ -147,6 +148,35 @@ impl Context {
                 apex_radius,
             )?)))
         })
+    }
+
+    /// A triangle mesh under the current modelview with the current material: shared
+    /// vertices with optional per-vertex normals and texture coordinates, and index triples
+    /// (see [`MeshData`]). Triangles that [`Context::create_triangle`] would refuse as
+    /// degenerate are left out, which is not an error: their indices in `mesh.triangles` are
+    /// returned. `InvalidValue` (and nothing made) for an index out of range or normals or
+    /// uvs that are not one per position; `InvalidOperation` outside a scene.
+    pub fn create_mesh(&mut self, mesh: &MeshData) -> ApiResult<Vec<usize>> {
+        let r = (|| {
+            let mv = self.modelview.transform().ok_or(ApiError::InvalidValue)?;
+            self.add_mesh(&mv, mesh)
+        })();
+        self.check(r)
+    }
+
+    /// Adds a mesh placed by `modelview` with the current material; the degenerate
+    /// triangles' indices come back.
+    pub(super) fn add_mesh(
+        &mut self,
+        modelview: &Transform,
+        mesh: &MeshData,
+    ) -> ApiResult<Vec<usize>> {
+        self.outside_primitive()?;
+        let material = self.material;
+        let parts = self.building.as_mut().ok_or(ApiError::InvalidOperation)?;
+        parts.materials.try_reserve(1)?;
+        let m = parts.add_material(material);
+        Ok(parts.add_mesh(modelview, mesh, m)?)
     }
 
     /// A triangle with optional per-vertex normals and texture coordinates.

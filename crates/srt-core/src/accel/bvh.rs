@@ -1,23 +1,117 @@
+use super::simd;
 use super::Visit;
 use crate::math::{Aabb, Ray, Real, Vec3};
+use rayon::prelude::*;
 
-/// A flat bounding volume hierarchy built by binned SAH (Wald 2007). Nodes live in one array
-/// with `u32` links: an interior node's children are `first` and `first + 1`; a leaf holds
-/// `count > 0` primitives at `indices[first..first + count]`.
+/// A 4-wide bounding volume hierarchy built by binned SAH (Wald 2007), stored flat with `u32`
+/// links. Each node holds the boxes of its (up to) four children as `f32` in structure-of-arrays
+/// form (`lo[axis][child]`, `hi[axis][child]`), rounded outward from the primitives'
+/// [`Aabb::padded`] boxes, so a ray that the exact test would let through is never lost; the
+/// slab test itself runs in [`Real`] (f64 by default) on those boxes. A child is either
+/// another node or a leaf: a range `indices[first..first + count]` of primitives handed to the
+/// intersector one after the other.
 ///
-/// Building is O(n log n): each level bins centroids into 12 buckets (`BINS`) and partitions in
-/// place. Traversal visits the nearer child first and shrinks `t_max` as hits are found.
+/// Building is O(n log n) and parallel: every node splits its primitives by binned SAH into two
+/// parts and goes on splitting the part with the largest box until it has four children; the
+/// subtrees of big nodes are built on rayon's threads, each into its own array, and appended in
+/// child order, so the arrays (and the images) are the same for any number of threads.
+///
+/// Queries: [`Bvh::closest`] visits children nearest first and shrinks `t_max` as hits are
+/// found; [`Bvh::visit`] stops at the first primitive the visitor accepts (any hit, for
+/// shadows); [`Bvh::visit_ordered`] walks nearest first (shadows through glass).
 #[derive(Clone, Debug, Default)]
 pub struct Bvh {
     nodes: Vec<Node>,
     indices: Vec<u32>,
+    bounds: Aabb,
 }
 
+/// Children per node.
+pub(crate) const WIDTH: usize = 4;
+
+/// A child slot with no child: its box is empty and its link is this.
+const NO_CHILD: u32 = u32::MAX;
+
+/// One node: four child boxes (f32, rounded outward) and four links. For each child, `count`
+/// is 0 for an inner node (`child` is its node index) or the number of primitives of a leaf
+/// (`child` is the first index into `indices`); an unused slot has `child == NO_CHILD` and a box
+/// at +inf that no ray meets.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C, align(64))]
+pub(crate) struct Node {
+    /// Lower corners: `lo[axis][child]`.
+    pub(crate) lo: [[f32; WIDTH]; 3],
+    /// Upper corners: `hi[axis][child]`.
+    pub(crate) hi: [[f32; WIDTH]; 3],
+    child: [u32; WIDTH],
+    count: [u32; WIDTH],
+}
+
+impl Node {
+    const EMPTY: Node = Node {
+        lo: [[f32::INFINITY; WIDTH]; 3],
+        hi: [[f32::INFINITY; WIDTH]; 3],
+        child: [NO_CHILD; WIDTH],
+        count: [0; WIDTH],
+    };
+
+    /// Bit `s` is set when slot `s` holds a child.
+    #[inline]
+    fn used(&self) -> u32 {
+        let mut m = 0;
+        for s in 0..WIDTH {
+            m |= u32::from(self.child[s] != NO_CHILD) << s;
+        }
+        m
+    }
+
+    fn set_box(&mut self, slot: usize, b: &Aabb) {
+        for axis in 0..3 {
+            self.lo[axis][slot] = round_down(b.min[axis]);
+            self.hi[axis][slot] = round_up(b.max[axis]);
+        }
+    }
+}
+
+/// The largest `f32` not above `x`.
+#[inline]
+fn round_down(x: Real) -> f32 {
+    let f = x as f32;
+    if (f as Real) > x {
+        f.next_down()
+    } else {
+        f
+    }
+}
+
+/// The smallest `f32` not below `x`.
+#[inline]
+fn round_up(x: Real) -> f32 {
+    let f = x as f32;
+    if (f as Real) < x {
+        f.next_up()
+    } else {
+        f
+    }
+}
+
+/// The ray as the box test wants it: origin and [`crate::math::safe_recip`] of the direction,
+/// per axis.
 #[derive(Clone, Copy, Debug)]
-struct Node {
-    bounds: Aabb,
-    first: u32,
-    count: u32,
+pub(crate) struct BoxRay {
+    pub(crate) origin: [Real; 3],
+    pub(crate) inv: [Real; 3],
+}
+
+impl BoxRay {
+    #[inline]
+    fn new(ray: &Ray) -> Self {
+        let inv = crate::math::safe_recip(ray.dir);
+        Self {
+            origin: ray.origin.to_array(),
+            inv: inv.to_array(),
+        }
+    }
 }
 
 /// Buckets per axis in the binned SAH.
@@ -26,8 +120,146 @@ const BINS: usize = 12;
 const MAX_LEAF: usize = 8;
 /// Cost of visiting a node relative to intersecting one primitive.
 const TRAVERSAL_COST: Real = 1.0;
-/// The deepest a tree can get; deeper splits become leaves. Bounds the traversal stack.
+/// The deepest a binary split sequence can get; deeper parts become leaves. Bounds the
+/// traversal stack (each node level pushes at most `WIDTH - 1` entries).
 const MAX_DEPTH: usize = 60;
+/// Entries of the traversal stack: enough for `MAX_DEPTH + 1` node levels.
+const STACK: usize = (WIDTH - 1) * (MAX_DEPTH + 2) + 2;
+/// Nodes with at least this many primitives build their subtrees in parallel.
+const PARALLEL_MIN: usize = 4096;
+
+/// A part of the primitives on its way to becoming a child: its range in the node's slice,
+/// its box, its split depth and, when it is to be split further, where.
+#[derive(Clone, Copy, Debug)]
+struct Part {
+    start: usize,
+    end: usize,
+    bounds: Aabb,
+    depth: usize,
+    split: Option<usize>,
+}
+
+struct Builder<'a> {
+    bounds: &'a [Aabb],
+    centroids: &'a [Vec3],
+}
+
+impl Builder<'_> {
+    fn part(&self, prims: &mut [u32], start: usize, end: usize, depth: usize) -> Part {
+        let slice = &mut prims[start..end];
+        let bounds = slice.iter().fold(Aabb::EMPTY, |b, &i| {
+            b.union(self.bounds[i as usize].padded())
+        });
+        let split = if slice.len() <= 1 || depth >= MAX_DEPTH {
+            None
+        } else {
+            split(slice, self.bounds, self.centroids, &bounds)
+        };
+        Part {
+            start,
+            end,
+            bounds,
+            depth,
+            split,
+        }
+    }
+
+    /// Builds the node for `prims` (whose split is `whole.split`, already partitioned) and its
+    /// subtree into `out`; `first` is where `prims` start in the index array. Returns the
+    /// node's index. The layout is the node, then each inner child's subtree in child order,
+    /// whether built here or on other threads.
+    fn node(&self, prims: &mut [u32], first: usize, whole: Part, out: &mut Vec<Node>) -> u32 {
+        // Split the part with the largest box until there are WIDTH children.
+        let mut parts: Vec<Part> = vec![whole];
+        while parts.len() < WIDTH {
+            let Some((k, _)) = parts
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| p.split.is_some())
+                .max_by(|a, b| {
+                    a.1.bounds
+                        .half_area()
+                        .partial_cmp(&b.1.bounds.half_area())
+                        .unwrap_or(std::cmp::Ordering::Equal)
+                        .then(b.0.cmp(&a.0))
+                })
+            else {
+                break;
+            };
+            let p = parts[k];
+            let mid = p.start + p.split.unwrap_or(0);
+            let left = self.part(prims, p.start, mid, p.depth + 1);
+            let right = self.part(prims, mid, p.end, p.depth + 1);
+            parts.splice(k..=k, [left, right]);
+        }
+        let index = out.len();
+        let mut node = Node::EMPTY;
+        for (slot, p) in parts.iter().enumerate() {
+            node.set_box(slot, &p.bounds);
+            if p.split.is_none() {
+                node.child[slot] = (first + p.start) as u32;
+                node.count[slot] = (p.end - p.start) as u32;
+            }
+        }
+        out.push(node);
+        let inner = |p: &Part| p.split.is_some();
+        if prims.len() >= PARALLEL_MIN && parts.iter().filter(|p| inner(p)).count() > 1 {
+            // Hand each inner child its own slice and array; append them in child order.
+            let mut slices = Vec::with_capacity(parts.len());
+            let mut rest = &mut prims[..];
+            let mut at = 0;
+            for p in &parts {
+                let (_, tail) = std::mem::take(&mut rest).split_at_mut(p.start - at);
+                let (mine, tail) = tail.split_at_mut(p.end - p.start);
+                rest = tail;
+                at = p.end;
+                slices.push((mine, *p));
+            }
+            let subtrees: Vec<Option<Vec<Node>>> = slices
+                .into_par_iter()
+                .map(|(slice, p)| {
+                    inner(&p).then(|| {
+                        let mut sub = Vec::new();
+                        let whole = Part {
+                            start: 0,
+                            end: slice.len(),
+                            ..p
+                        };
+                        self.node(slice, first + p.start, whole, &mut sub);
+                        sub
+                    })
+                })
+                .collect();
+            for (slot, sub) in subtrees.into_iter().enumerate() {
+                let Some(sub) = sub else { continue };
+                let base = out.len() as u32;
+                out[index].child[slot] = base;
+                out.extend(sub.into_iter().map(|mut n| {
+                    for s in 0..WIDTH {
+                        if n.count[s] == 0 && n.child[s] != NO_CHILD {
+                            n.child[s] += base;
+                        }
+                    }
+                    n
+                }));
+            }
+        } else {
+            for (slot, p) in parts.iter().enumerate() {
+                if inner(p) {
+                    let slice = &mut prims[p.start..p.end];
+                    let whole = Part {
+                        start: 0,
+                        end: slice.len(),
+                        ..*p
+                    };
+                    let child = self.node(slice, first + p.start, whole, out);
+                    out[index].child[slot] = child;
+                }
+            }
+        }
+        index as u32
+    }
+}
 
 impl Bvh {
     /// Builds the tree over primitives with these world bounds. Primitives with empty or
@@ -40,46 +272,38 @@ impl Bvh {
                 !b.is_empty() && b.min.is_finite() && b.max.is_finite()
             })
             .collect();
-        let centroids: Vec<Vec3> = bounds.iter().map(Aabb::center).collect();
-        let mut nodes = Vec::with_capacity(2 * indices.len().max(1));
-        nodes.push(Node {
-            bounds: Aabb::EMPTY,
-            first: 0,
-            count: indices.len() as u32,
-        });
-        // (node, start, end, depth)
-        let mut stack = vec![(0usize, 0usize, indices.len(), 0usize)];
-        while let Some((node, start, end, depth)) = stack.pop() {
-            let prims = &mut indices[start..end];
-            let node_bounds = prims
-                .iter()
-                .fold(Aabb::EMPTY, |b, &i| b.union(bounds[i as usize].padded()));
-            nodes[node].bounds = node_bounds;
-            nodes[node].first = start as u32;
-            nodes[node].count = prims.len() as u32;
-            if prims.len() <= 1 || depth >= MAX_DEPTH {
-                continue;
+        let centroids: Vec<Vec3> = if bounds.len() >= PARALLEL_MIN {
+            bounds.par_iter().map(Aabb::center).collect()
+        } else {
+            bounds.iter().map(Aabb::center).collect()
+        };
+        let builder = Builder {
+            bounds,
+            centroids: &centroids,
+        };
+        let mut nodes = Vec::new();
+        let n = indices.len();
+        let mut root_bounds = Aabb::EMPTY;
+        if n > 0 {
+            let whole = builder.part(&mut indices, 0, n, 0);
+            root_bounds = whole.bounds;
+            if whole.split.is_some() {
+                nodes.reserve(n / 2 + 1);
+                builder.node(&mut indices, 0, whole, &mut nodes);
+            } else {
+                let mut root = Node::EMPTY;
+                root.set_box(0, &whole.bounds);
+                root.child[0] = 0;
+                root.count[0] = n as u32;
+                nodes.push(root);
             }
-            let Some(mid) = split(prims, bounds, &centroids, &node_bounds) else {
-                continue;
-            };
-            let left = nodes.len();
-            nodes.push(Node {
-                bounds: Aabb::EMPTY,
-                first: 0,
-                count: 0,
-            });
-            nodes.push(Node {
-                bounds: Aabb::EMPTY,
-                first: 0,
-                count: 0,
-            });
-            nodes[node].first = left as u32;
-            nodes[node].count = 0;
-            stack.push((left + 1, start + mid, end, depth + 1));
-            stack.push((left, start, start + mid, depth + 1));
         }
-        Self { nodes, indices }
+        nodes.shrink_to_fit();
+        Self {
+            nodes,
+            indices,
+            bounds: root_bounds,
+        }
     }
 
     /// Number of nodes (for statistics).
@@ -87,18 +311,30 @@ impl Bvh {
         self.nodes.len()
     }
 
-    /// The depth of the deepest leaf (the root alone is depth 0; for statistics).
+    /// The bytes the tree takes (nodes and primitive indices), for statistics.
+    pub fn memory_bytes(&self) -> usize {
+        self.nodes.len() * std::mem::size_of::<Node>() + self.indices.len() * 4
+    }
+
+    /// The depth of the deepest leaf: the number of nodes above it less one (a leaf in the
+    /// root node is depth 0, as is an empty tree).
     pub fn depth(&self) -> usize {
         let mut deepest = 0;
-        let mut stack = vec![(0usize, 0usize)];
+        let mut stack = Vec::new();
+        if !self.nodes.is_empty() {
+            stack.push((0u32, 0usize));
+        }
         while let Some((node, depth)) = stack.pop() {
-            let Some(n) = self.nodes.get(node) else {
-                continue;
-            };
-            deepest = deepest.max(depth);
-            if n.count == 0 && !self.indices.is_empty() {
-                stack.push((n.first as usize, depth + 1));
-                stack.push((n.first as usize + 1, depth + 1));
+            let n = &self.nodes[node as usize];
+            for s in 0..WIDTH {
+                if n.child[s] == NO_CHILD {
+                    continue;
+                }
+                if n.count[s] > 0 {
+                    deepest = deepest.max(depth);
+                } else {
+                    stack.push((n.child[s], depth + 1));
+                }
             }
         }
         deepest
@@ -106,11 +342,12 @@ impl Bvh {
 
     /// The bounds of everything in the tree.
     pub fn bounds(&self) -> Aabb {
-        self.nodes.first().map_or(Aabb::EMPTY, |n| n.bounds)
+        self.bounds
     }
 
     /// The nearest hit: `hit(i, t_max)` intersects primitive `i` and returns its parameter if
-    /// it is below `t_max`. Returns the primitive and parameter.
+    /// it is below `t_max`. Returns the primitive and parameter; of hits at the same `t`, the
+    /// lowest primitive index wins (as in [`super::list::closest`]).
     #[inline]
     pub fn closest(
         &self,
@@ -119,25 +356,47 @@ impl Bvh {
         t_max: Real,
         mut hit: impl FnMut(u32, Real) -> Option<Real>,
     ) -> Option<(u32, Real)> {
-        let inv = crate::math::safe_recip(ray.dir);
-        let mut best: Option<(u32, Real)> = None;
-        let mut limit = t_max;
-        let mut stack = [0u32; MAX_DEPTH + 4];
-        let mut top = 0usize;
-        if self.indices.is_empty()
-            || self.nodes[0]
-                .bounds
-                .hit(ray.origin, inv, t_min, limit)
-                .is_none()
-        {
+        if self.nodes.is_empty() {
             return None;
         }
-        let mut node = 0u32;
+        let r = BoxRay::new(ray);
+        let mut best: Option<(u32, Real)> = None;
+        let mut limit = t_max;
+        let mut stack = [(0u32, 0u32, 0.0 as Real); STACK];
+        let mut top = 0usize;
+        // The entry being visited: (link, count, entry t); count 0 is a node.
+        let mut cur = (0u32, 0u32);
         loop {
-            let n = &self.nodes[node as usize];
-            if n.count > 0 {
-                let first = n.first as usize;
-                for &i in &self.indices[first..first + n.count as usize] {
+            if cur.1 == 0 {
+                let n = &self.nodes[cur.0 as usize];
+                let (mask, enter) = simd::hit4(n, &r, t_min, limit);
+                let mask = mask & n.used();
+                if mask != 0 {
+                    // The hit children, nearest first (insertion sort of at most four).
+                    let mut order = [(0.0 as Real, 0u32, 0u32); WIDTH];
+                    let mut k = 0;
+                    for s in 0..WIDTH {
+                        if mask & (1 << s) != 0 {
+                            let e = (enter[s], n.child[s], n.count[s]);
+                            let mut j = k;
+                            while j > 0 && order[j - 1].0 > e.0 {
+                                order[j] = order[j - 1];
+                                j -= 1;
+                            }
+                            order[j] = e;
+                            k += 1;
+                        }
+                    }
+                    for e in order[1..k].iter().rev() {
+                        stack[top] = (e.1, e.2, e.0);
+                        top += 1;
+                    }
+                    cur = (order[0].1, order[0].2);
+                    continue;
+                }
+            } else {
+                let first = cur.0 as usize;
+                for &i in &self.indices[first..first + cur.1 as usize] {
                     // Once there is a hit, ask for hits at `limit` too (the shapes' interval
                     // is open), so that a tie goes to the lower id, as in the list.
                     let reach = if best.is_some() {
@@ -152,44 +411,25 @@ impl Bvh {
                         }
                     }
                 }
-            } else {
-                let (a, b) = (n.first, n.first + 1);
-                let ta = self.nodes[a as usize]
-                    .bounds
-                    .hit(ray.origin, inv, t_min, limit);
-                let tb = self.nodes[b as usize]
-                    .bounds
-                    .hit(ray.origin, inv, t_min, limit);
-                match (ta, tb) {
-                    (Some(x), Some(y)) => {
-                        let (near, far) = if x <= y { (a, b) } else { (b, a) };
-                        stack[top] = far;
-                        top += 1;
-                        node = near;
-                        continue;
-                    }
-                    (Some(_), None) => {
-                        node = a;
-                        continue;
-                    }
-                    (None, Some(_)) => {
-                        node = b;
-                        continue;
-                    }
-                    (None, None) => {}
+            }
+            // Next: the nearest pushed entry that still starts before the limit.
+            loop {
+                if top == 0 {
+                    return best;
+                }
+                top -= 1;
+                let (link, count, t) = stack[top];
+                if t <= limit {
+                    cur = (link, count);
+                    break;
                 }
             }
-            if top == 0 {
-                break;
-            }
-            top -= 1;
-            node = stack[top];
         }
-        best
     }
 
-    /// Calls `visit` for every primitive whose box the ray meets in `[t_min, t_max]`, until it
-    /// says stop. Returns true when stopped (an any-hit query stops at the first hit).
+    /// Calls `visit` for every primitive whose box the ray meets in `[t_min, t_max]`, in no
+    /// particular order, until it says stop. Returns true when stopped (an any-hit query stops
+    /// at the first hit).
     #[inline]
     pub fn visit(
         &self,
@@ -198,34 +438,62 @@ impl Bvh {
         t_max: Real,
         mut visit: impl FnMut(u32) -> Visit,
     ) -> bool {
-        let inv = crate::math::safe_recip(ray.dir);
-        let mut stack = [0u32; MAX_DEPTH + 4];
-        let mut top = 0usize;
-        if self.indices.is_empty() {
+        if self.nodes.is_empty() {
             return false;
         }
+        let r = BoxRay::new(ray);
+        let mut stack = [0u32; STACK];
         stack[0] = 0;
-        top += 1;
+        let mut top = 1usize;
         while top > 0 {
             top -= 1;
             let n = &self.nodes[stack[top] as usize];
-            if n.bounds.hit(ray.origin, inv, t_min, t_max).is_none() {
-                continue;
-            }
-            if n.count > 0 {
-                let first = n.first as usize;
-                for &i in &self.indices[first..first + n.count as usize] {
-                    if visit(i) == Visit::Stop {
-                        return true;
+            let (mask, _) = simd::hit4(n, &r, t_min, t_max);
+            let mask = mask & n.used();
+            for s in 0..WIDTH {
+                if mask & (1 << s) == 0 {
+                    continue;
+                }
+                if n.count[s] == 0 {
+                    stack[top] = n.child[s];
+                    top += 1;
+                } else {
+                    let first = n.child[s] as usize;
+                    for &i in &self.indices[first..first + n.count[s] as usize] {
+                        if visit(i) == Visit::Stop {
+                            return true;
+                        }
                     }
                 }
-            } else {
-                stack[top] = n.first + 1;
-                stack[top + 1] = n.first;
-                top += 2;
             }
         }
         false
+    }
+
+    /// [`Bvh::visit`] nearest child first: primitives come roughly in the order the ray meets
+    /// them (shadows through glass, which stop at the first opaque one).
+    #[inline]
+    pub fn visit_ordered(
+        &self,
+        ray: &Ray,
+        t_min: Real,
+        t_max: Real,
+        mut visit: impl FnMut(u32) -> Visit,
+    ) -> bool {
+        self.closest(ray, t_min, t_max, |i, _| {
+            // Report no hit, so that the limit stays and every box along the ray is visited.
+            if visit(i) == Visit::Stop {
+                Some(Real::NEG_INFINITY)
+            } else {
+                None
+            }
+        })
+        .is_some()
+    }
+
+    #[cfg(test)]
+    pub(crate) fn nodes(&self) -> &[Node] {
+        &self.nodes
     }
 }
 
@@ -306,20 +574,77 @@ mod tests {
             .collect()
     }
 
-    #[test]
-    fn every_primitive_is_in_exactly_one_leaf() {
-        let boxes = grid_boxes(1000);
-        let bvh = Bvh::build(&boxes);
-        let mut seen = vec![0; boxes.len()];
+    /// Every leaf range, with the box its parent keeps for it (as a Real box).
+    fn leaves(bvh: &Bvh) -> Vec<(Aabb, usize, usize)> {
+        let mut out = Vec::new();
         for n in &bvh.nodes {
-            if n.count > 0 {
-                for &i in &bvh.indices[n.first as usize..(n.first + n.count) as usize] {
-                    seen[i as usize] += 1;
-                    assert!(n.bounds.union(boxes[i as usize]) == n.bounds);
+            for s in 0..WIDTH {
+                if n.count[s] > 0 {
+                    let b = Aabb {
+                        min: Vec3::new(n.lo[0][s] as Real, n.lo[1][s] as Real, n.lo[2][s] as Real),
+                        max: Vec3::new(n.hi[0][s] as Real, n.hi[1][s] as Real, n.hi[2][s] as Real),
+                    };
+                    out.push((b, n.child[s] as usize, n.count[s] as usize));
                 }
             }
         }
+        out
+    }
+
+    #[test]
+    fn every_primitive_is_in_exactly_one_leaf_inside_its_box() {
+        let boxes = grid_boxes(1000);
+        let bvh = Bvh::build(&boxes);
+        let mut seen = vec![0; boxes.len()];
+        for (b, first, count) in leaves(&bvh) {
+            for &i in &bvh.indices[first..first + count] {
+                seen[i as usize] += 1;
+                assert!(b.union(boxes[i as usize]) == b, "{b:?}");
+            }
+        }
         assert!(seen.iter().all(|&c| c == 1));
+        // Four children a node: far fewer nodes than leaves (a binary tree has twice as many).
+        let n = leaves(&bvh).len();
+        assert!(
+            bvh.node_count() < n / 2,
+            "{} nodes, {n} leaves",
+            bvh.node_count()
+        );
+    }
+
+    #[test]
+    fn f32_boxes_are_rounded_outward() {
+        let x: Real = 0.1;
+        assert!((round_down(x) as Real) <= x && (round_up(x) as Real) >= x);
+        assert!((round_down(-x) as Real) <= -x && (round_up(-x) as Real) >= -x);
+        assert_eq!(round_up(Real::INFINITY), f32::INFINITY);
+        // A box whose corners are not f32 values still holds them as f32.
+        let b = Aabb::new(Vec3::splat(0.1), Vec3::splat(0.3));
+        let bvh = Bvh::build(&[b]);
+        let (got, _, _) = leaves(&bvh)[0];
+        assert!(got.union(b) == got);
+    }
+
+    #[test]
+    fn same_tree_for_any_thread_count() {
+        let boxes: Vec<Aabb> = (0..30_000)
+            .map(|i| {
+                let a = i as Real * 0.618;
+                let c = Vec3::new(a.sin() * 40.0, (a * 1.3).cos() * 30.0, (i % 97) as Real);
+                Aabb::new(c, c + Vec3::new(0.5, (i % 7) as Real * 0.1, 0.3))
+            })
+            .collect();
+        let build = |threads: usize| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(threads)
+                .build()
+                .unwrap()
+                .install(|| Bvh::build(&boxes))
+        };
+        let (one, three) = (build(1), build(3));
+        assert_eq!(one.nodes, three.nodes);
+        assert_eq!(one.indices, three.indices);
+        assert!(one.node_count() > 100);
     }
 
     #[test]
@@ -337,6 +662,19 @@ mod tests {
             let from_bvh = bvh.closest(&ray, 0.0, Real::INFINITY, f);
             let from_list = list::closest(boxes.len(), Real::INFINITY, f);
             assert_eq!(from_bvh.map(|h| h.1), from_list.map(|h| h.1));
+            // Ordered and unordered visits see the same primitives.
+            let (mut a, mut b) = (Vec::new(), Vec::new());
+            bvh.visit(&ray, 0.0, Real::INFINITY, |i| {
+                a.push(i);
+                Visit::Continue
+            });
+            bvh.visit_ordered(&ray, 0.0, Real::INFINITY, |i| {
+                b.push(i);
+                Visit::Continue
+            });
+            a.sort_unstable();
+            b.sort_unstable();
+            assert_eq!(a, b);
         }
     }
 
@@ -351,6 +689,12 @@ mod tests {
             Visit::Continue
         });
         assert_eq!(n, 10_000);
+        let mut m = 0;
+        bvh.visit_ordered(&ray, 0.0, Real::INFINITY, |_| {
+            m += 1;
+            Visit::Continue
+        });
+        assert_eq!(m, 10_000);
     }
 
     #[test]
@@ -361,6 +705,7 @@ mod tests {
             .closest(&ray, 0.0, Real::INFINITY, |_, _| Some(1.0))
             .is_none());
         assert!(!bvh.visit(&ray, 0.0, Real::INFINITY, |_| Visit::Stop));
+        assert_eq!(bvh.depth(), 0);
     }
 }
 

@@ -284,7 +284,7 @@ fn aov_value(
             [d, d, d, 1.0]
         }
         Aov::Normal => {
-            let sp = scene.shapes()[id as usize].surface(ray, t);
+            let sp = scene.surface(id, ray, t);
             let n = if sp.shading_normal.dot(ray.dir) > 0.0 {
                 -sp.shading_normal
             } else {

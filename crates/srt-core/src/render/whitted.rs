@@ -113,7 +113,7 @@ impl<'a> Tracer<'a> {
 
     fn shade(&mut self, ray: &Ray, id: u32, t: Real, depth: u32, weight: Real) -> Rgba {
         let scene = self.scene;
-        let sp = scene.shapes()[id as usize].surface(ray, t);
+        let sp = scene.surface(id, ray, t);
         let textured = scene.material_at(id, sp.uv);
         let m = &textured;
         let d = ray.dir.normalize();

@@ -19,12 +19,14 @@
 //! ```
 
 mod cone;
+mod mesh;
 mod oriented_box;
 mod polygon;
 mod sphere;
 mod triangle;
 
 pub use cone::Cone;
+pub use mesh::{MeshData, Meshes};
 pub use oriented_box::OrientedBox;
 pub use polygon::Polygon;
 pub use sphere::Sphere;

@@ -71,42 +71,7 @@ impl Triangle {
     /// The watertight test: `(t, b0, b1, b2)` for a hit in `(t_min, t_max)`.
     #[inline]
     fn hit(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(Real, Real, Real, Real)> {
-        let d = ray.dir;
-        let kz = d.abs().max_position();
-        let (mut kx, mut ky) = ((kz + 1) % 3, (kz + 2) % 3);
-        if d[kz] < 0.0 {
-            std::mem::swap(&mut kx, &mut ky);
-        }
-        let sx = d[kx] / d[kz];
-        let sy = d[ky] / d[kz];
-        let sz = 1.0 / d[kz];
-        let a = self.p[0] - ray.origin;
-        let b = self.p[1] - ray.origin;
-        let c = self.p[2] - ray.origin;
-        let (ax, ay) = (a[kx] - sx * a[kz], a[ky] - sy * a[kz]);
-        let (bx, by) = (b[kx] - sx * b[kz], b[ky] - sy * b[kz]);
-        let (cx, cy) = (c[kx] - sx * c[kz], c[ky] - sy * c[kz]);
-        let (mut u, mut v, mut w) = (cx * by - cy * bx, ax * cy - ay * cx, bx * ay - by * ax);
-        if cfg!(feature = "single") && (u == 0.0 || v == 0.0 || w == 0.0) {
-            // Woop et al.'s fallback: an edge function that rounds to zero is redone in f64.
-            let e = |px: Real, py: Real, qx: Real, qy: Real| {
-                (px as f64 * qy as f64 - py as f64 * qx as f64) as Real
-            };
-            (u, v, w) = (e(cx, cy, bx, by), e(ax, ay, cx, cy), e(bx, by, ax, ay));
-        }
-        if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
-            return None;
-        }
-        let det = u + v + w;
-        if det == 0.0 {
-            return None;
-        }
-        let t_scaled = u * (sz * a[kz]) + v * (sz * b[kz]) + w * (sz * c[kz]);
-        let t = t_scaled / det;
-        if !(t > t_min && t < t_max) {
-            return None;
-        }
-        Some((t, u / det, v / det, w / det))
+        hit(&self.p, ray, t_min, t_max)
     }
 
     /// The nearest hit in `(t_min, t_max)`.
@@ -117,41 +82,115 @@ impl Triangle {
 
     /// The surface at `t`, with interpolated normal and texture coordinates.
     pub fn surface(&self, ray: &Ray, t: Real) -> SurfacePoint {
-        let (b0, b1, b2) = match self.hit(ray, Real::NEG_INFINITY, Real::INFINITY) {
-            Some((_, b0, b1, b2)) => (b0, b1, b2),
-            None => (1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0),
-        };
-        let mut normal = (self.p[1] - self.p[0])
-            .cross(self.p[2] - self.p[0])
-            .normalize();
-        let mut shading_normal = normal;
-        let mut uv = Vec2::new(b1, b2);
-        if let Some(attr) = &self.attributes {
-            if let Some(n) = attr.normals {
-                let s = (n[0] * b0 + n[1] * b1 + n[2] * b2).normalize_or_zero();
-                if s != Vec3::ZERO {
-                    shading_normal = s;
-                    if normal.dot(s) < 0.0 {
-                        normal = -normal;
-                    }
-                }
-            }
-            if let Some(t) = attr.uvs {
-                uv = t[0] * b0 + t[1] * b1 + t[2] * b2;
-            }
-        }
-        SurfacePoint {
-            point: ray.at(t),
-            normal,
-            shading_normal,
-            uv,
-        }
+        let attr = self.attributes.as_deref();
+        surface(
+            &self.p,
+            attr.and_then(|a| a.normals),
+            attr.and_then(|a| a.uvs),
+            ray,
+            t,
+        )
     }
 
     /// World bounds.
     pub fn bounds(&self) -> Aabb {
         Aabb::from_points(self.p)
     }
+}
+
+/// Woop, Benthin and Wald's watertight test of the triangle `p`: `(t, b0, b1, b2)` for a hit
+/// in `(t_min, t_max)`. Shared by [`Triangle`] and the triangles of a mesh, so both give the
+/// same bits.
+#[inline]
+pub(crate) fn hit(
+    p: &[Vec3; 3],
+    ray: &Ray,
+    t_min: Real,
+    t_max: Real,
+) -> Option<(Real, Real, Real, Real)> {
+    let d = ray.dir;
+    let kz = d.abs().max_position();
+    let (mut kx, mut ky) = ((kz + 1) % 3, (kz + 2) % 3);
+    if d[kz] < 0.0 {
+        std::mem::swap(&mut kx, &mut ky);
+    }
+    let sx = d[kx] / d[kz];
+    let sy = d[ky] / d[kz];
+    let sz = 1.0 / d[kz];
+    let a = p[0] - ray.origin;
+    let b = p[1] - ray.origin;
+    let c = p[2] - ray.origin;
+    let (ax, ay) = (a[kx] - sx * a[kz], a[ky] - sy * a[kz]);
+    let (bx, by) = (b[kx] - sx * b[kz], b[ky] - sy * b[kz]);
+    let (cx, cy) = (c[kx] - sx * c[kz], c[ky] - sy * c[kz]);
+    let (mut u, mut v, mut w) = (cx * by - cy * bx, ax * cy - ay * cx, bx * ay - by * ax);
+    if cfg!(feature = "single") && (u == 0.0 || v == 0.0 || w == 0.0) {
+        // Woop et al.'s fallback: an edge function that rounds to zero is redone in f64.
+        let e = |px: Real, py: Real, qx: Real, qy: Real| {
+            (px as f64 * qy as f64 - py as f64 * qx as f64) as Real
+        };
+        (u, v, w) = (e(cx, cy, bx, by), e(ax, ay, cx, cy), e(bx, by, ax, ay));
+    }
+    if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
+        return None;
+    }
+    let det = u + v + w;
+    if det == 0.0 {
+        return None;
+    }
+    let t_scaled = u * (sz * a[kz]) + v * (sz * b[kz]) + w * (sz * c[kz]);
+    let t = t_scaled / det;
+    if !(t > t_min && t < t_max) {
+        return None;
+    }
+    Some((t, u / det, v / det, w / det))
+}
+
+/// The surface of the triangle `p` at `t` (found by [`hit`]), with interpolated unit vertex
+/// normals and texture coordinates where given.
+pub(crate) fn surface(
+    p: &[Vec3; 3],
+    normals: Option<[Vec3; 3]>,
+    uvs: Option<[Vec2; 3]>,
+    ray: &Ray,
+    t: Real,
+) -> SurfacePoint {
+    let (b0, b1, b2) = match hit(p, ray, Real::NEG_INFINITY, Real::INFINITY) {
+        Some((_, b0, b1, b2)) => (b0, b1, b2),
+        None => (1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0),
+    };
+    let mut normal = (p[1] - p[0]).cross(p[2] - p[0]).normalize();
+    let mut shading_normal = normal;
+    let mut uv = Vec2::new(b1, b2);
+    if let Some(n) = normals {
+        let s = (n[0] * b0 + n[1] * b1 + n[2] * b2).normalize_or_zero();
+        if s != Vec3::ZERO {
+            shading_normal = s;
+            if normal.dot(s) < 0.0 {
+                normal = -normal;
+            }
+        }
+    }
+    if let Some(t) = uvs {
+        uv = t[0] * b0 + t[1] * b1 + t[2] * b2;
+    }
+    SurfacePoint {
+        point: ray.at(t),
+        normal,
+        shading_normal,
+        uv,
+    }
+}
+
+/// Whether the world-space triangle `p` has the area [`Triangle::new`] asks for (and finite
+/// vertices).
+pub(crate) fn has_area(p: &[Vec3; 3]) -> bool {
+    if !p.iter().all(|v| v.is_finite()) {
+        return false;
+    }
+    let size = Aabb::from_points(*p).extent().max_element();
+    let area2 = (p[1] - p[0]).cross(p[2] - p[0]).length();
+    area2 > 64.0 * Real::EPSILON * size * size
 }
 
 #[cfg(test)]

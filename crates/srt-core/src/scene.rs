@@ -450,7 +450,7 @@ mod tests {
     fn statistics_of_the_tree_and_of_a_query() {
         let mut parts = SceneParts::default();
         let m = parts.add_material(Material::default());
-        for k in 0..8 {
+        for k in 0..32 {
             let s = Sphere::new(
                 &Transform::IDENTITY,
                 Vec3::new(3.0 * k as Real, 0.0, 0.0),
@@ -461,7 +461,7 @@ mod tests {
         let scene = Scene::new(parts).unwrap();
         assert!(
             scene.bvh_depth() >= 1,
-            "8 leaves need two levels of 4-wide nodes"
+            "32 spheres need two levels of 4-wide nodes"
         );
         assert!(scene.bvh_depth() < scene.bvh_nodes());
         let mut tests = 0;

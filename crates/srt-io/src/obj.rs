@@ -908,8 +908,11 @@ struct PendingMesh {
     key: Option<(usize, bool, bool)>,
     data: MeshData,
     faces: Vec<usize>,
-    vertices: HashMap<(usize, Option<usize>, Option<[u64; 3]>), u32>,
+    vertices: HashMap<VertexKey, u32>,
 }
+
+/// A mesh vertex: position index, uv index, normal bits.
+type VertexKey = (usize, Option<usize>, Option<[u64; 3]>);
 
 impl PendingMesh {
     /// The index of the vertex with this position, uv index and normal, added if new.

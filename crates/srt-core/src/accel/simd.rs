@@ -6,6 +6,9 @@
 //! `a > b ? a : b`, as the scalar code writes them), so they agree bit for bit; a test checks
 //! it on random boxes and rays.
 
+// Loops over child slots index several parallel arrays (boxes, links, counts) at once.
+#![allow(clippy::needless_range_loop)]
+
 use super::bvh::{BoxRay, Node, WIDTH};
 use crate::math::{gamma, Real};
 

@@ -260,29 +260,11 @@ fn result_line(threads: usize, name: &str, rays: u64, t: &Timing) -> String {
     )
 }
 
-/// The bytes the scene holds for its shapes and BVH, from what srt-core exposes: each shape
-/// (an enum of `size_of::<Shape>()` bytes, plus the boxed data of non-triangles), its `u32`
-/// material index and `u32` BVH index, and each BVH node (a box of two corners and two `u32`
-/// links, the layout of `srt_core::accel::Bvh`). An estimate to replace by srt-core's own
-/// count once the scene reports one.
+/// The bytes the scene holds for its geometry and BVH: shapes, mesh store and BVH, as
+/// [`Scene::memory`] counts them (textures and materials are not geometry).
 fn scene_bytes(scene: &Scene) -> usize {
-    use std::mem::size_of;
-    let shapes: usize = scene
-        .shapes()
-        .iter()
-        .map(|s| {
-            size_of::<Shape>()
-                + match s {
-                    Shape::Polygon(p) => size_of_val(&**p),
-                    Shape::Box(b) => size_of_val(&**b),
-                    Shape::Cone(c) => size_of_val(&**c),
-                    Shape::Sphere(_) | Shape::Triangle(_) => 0,
-                }
-        })
-        .sum();
-    let per_shape_indices = 2 * size_of::<u32>() * scene.shapes().len();
-    let nodes = scene.bvh_nodes() * (size_of::<Aabb>() + 2 * size_of::<u32>());
-    shapes + per_shape_indices + nodes
+    let m = scene.memory();
+    m.shapes + m.meshes + m.bvh
 }
 
 /// `srt bench`: loads the mesh as `srt render` does, then measures and prints each workload.
@@ -301,19 +283,20 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
     let scene = pool.install(|| load(&args))?;
     let load_secs = start.elapsed().as_secs_f64();
     let shapes = scene.shapes();
-    let tris = shapes
-        .iter()
-        .filter(|s| matches!(s, Shape::Triangle(_)))
-        .count();
+    let tris = scene.meshes().triangle_count()
+        + shapes
+            .iter()
+            .filter(|s| matches!(s, Shape::Triangle(_)))
+            .count();
+    let primitives = scene.primitive_count();
     let bounds = scene.bounds();
     let name = args.mesh.display();
-    if shapes.is_empty() || bounds.is_empty() || !bounds.min.is_finite() || !bounds.max.is_finite()
-    {
+    if primitives == 0 || bounds.is_empty() || !bounds.min.is_finite() || !bounds.max.is_finite() {
         return Err(Failure::scene(format!(
             "{name}: no triangles to trace (the file has no faces, or only degenerate ones)"
         )));
     }
-    let others = shapes.len() - tris;
+    let others = primitives - tris;
     let others = if others > 0 {
         format!(" and {others} other shapes")
     } else {
@@ -357,13 +340,13 @@ pub fn run(args: BenchArgs) -> Result<(), Failure> {
         println!(
             "BUILD  {:<14} threads={threads} tris={} wall median {:.1} ms (best {:.1} ms, {} reps) {:.2} Mtris/s | scene mem {:.1} MB, {:.1} bytes/tri",
             engine(),
-            shapes.len(),
+            primitives,
             med * 1e3,
             best.as_secs_f64() * 1e3,
             args.build_runs,
-            shapes.len() as f64 / med * 1e-6,
+            primitives as f64 / med * 1e-6,
             bytes as f64 / 1_048_576.0,
-            bytes as f64 / shapes.len() as f64,
+            bytes as f64 / primitives as f64,
         );
     }
 

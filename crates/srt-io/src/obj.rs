@@ -96,6 +96,22 @@ struct Face {
     corners: Vec<Corner>,
     material: usize,
     smoothing: u32,
+    /// The line the face starts on, for warnings.
+    line: usize,
+}
+
+/// The faces of which no triangle could be made: how many, and the first in the file.
+#[derive(Default)]
+struct Skipped {
+    count: usize,
+    first: Option<usize>,
+}
+
+impl Skipped {
+    fn add(&mut self, face: usize) {
+        self.count += 1;
+        self.first = Some(self.first.map_or(face, |f| f.min(face)));
+    }
 }
 
 /// A logical line (continuations joined) with the number of its first physical line.
@@ -614,6 +630,7 @@ pub fn load_obj_with(
                     corners,
                     material: current_material,
                     smoothing,
+                    line: line.number,
                 };
                 push(&c, &line, &mut faces, face)?;
             }
@@ -825,7 +842,7 @@ pub fn load_obj_with(
     let mut current = usize::MAX;
     let mut texture_ids: HashMap<usize, u32> = HashMap::new();
     let mut slots = textures.slots;
-    let mut skipped = 0usize;
+    let mut skipped = Skipped::default();
     // Triangles go into a mesh until the material or the attributes change (or a polygon
     // comes), so the shapes are made in the order of the faces.
     let mut mesh = PendingMesh::default();
@@ -873,7 +890,7 @@ pub fn load_obj_with(
             ear_clip(&pts)
         };
         if tris.is_empty() {
-            skipped += 1;
+            skipped.add(face);
         }
         for t in tris {
             let corners = t.map(|i| {
@@ -887,14 +904,22 @@ pub fn load_obj_with(
         }
     }
     mesh.flush(sink, &mut report.shapes, &mut skipped);
-    if skipped > 0 {
+    if let Some(first) = skipped.first {
+        let count = skipped.count;
+        let others = match count - 1 {
+            0 => String::new(),
+            1 => " (and 1 more face)".to_owned(),
+            n => format!(" (and {n} more faces)"),
+        };
         report.warnings.push(Warning {
             loc: FileLoc {
                 file: file.clone(),
-                line: 1,
+                line: faces[first].line,
                 column: 1,
             },
-            message: format!("{skipped} degenerate faces skipped"),
+            message: format!(
+                "degenerate face skipped{others}: zero area (repeated or collinear vertices)"
+            ),
         });
     }
     Ok(report)
@@ -940,7 +965,7 @@ impl PendingMesh {
 
     /// Makes the mesh (if it has triangles) and starts an empty one. Counts the triangles
     /// made and the faces of which none was.
-    fn flush(&mut self, sink: &mut dyn SceneSink, made: &mut usize, skipped: &mut usize) {
+    fn flush(&mut self, sink: &mut dyn SceneSink, made: &mut usize, skipped: &mut Skipped) {
         let pending = std::mem::take(self);
         if pending.data.triangles.is_empty() {
             return;
@@ -960,7 +985,7 @@ impl PendingMesh {
             let c = left.entry(f).or_default();
             *c -= 1;
             if *c == 0 {
-                *skipped += 1;
+                skipped.add(f);
             }
         }
     }

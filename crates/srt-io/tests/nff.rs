@@ -209,9 +209,38 @@ fn unknown_statements_warn_once_per_kind_and_degenerate_shapes_are_skipped() {
         srt_io::load_nff("d.nff", text, Default::default(), &mut Context::default()).unwrap();
     assert_eq!(report.shapes, 0);
     assert_eq!(report.warnings.len(), 2, "{:?}", report.warnings);
-    assert!(report.warnings[0]
-        .to_string()
-        .starts_with("d.nff:8:1: warning: degenerate sphere skipped"));
+    assert_eq!(
+        report.warnings[0].to_string(),
+        "d.nff:8:1: warning: degenerate sphere skipped: sphere radius must be positive and finite"
+    );
+    assert_eq!(
+        report.warnings[1].to_string(),
+        "d.nff:9:1: warning: degenerate polygon skipped: \
+         polygon has zero area (collinear or repeated vertices)"
+    );
+}
+
+#[test]
+fn degenerate_obj_faces_are_told_with_the_first_ones_line_and_why() {
+    let text = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 2 0 0\n\
+                f 1 2 3\nf 1 2 4\nf 1 1 2\nf 1 2 3\n";
+    let mut ctx = Context::default();
+    let report = srt_io::load_obj(
+        std::path::Path::new("m.obj"),
+        text,
+        Default::default(),
+        &mut ctx,
+    )
+    .unwrap();
+    assert_eq!(report.shapes, 2);
+    let messages: Vec<String> = report.warnings.iter().map(|w| w.to_string()).collect();
+    assert_eq!(
+        messages,
+        [
+            "m.obj:6:1: warning: degenerate face skipped (and 1 more face): \
+          zero area (repeated or collinear vertices)"
+        ]
+    );
 }
 
 #[test]

@@ -89,6 +89,12 @@ impl SceneParts {
 
     /// Adds a triangle mesh placed by `modelview` with a material index; returns the indices
     /// (in `mesh.triangles`) of the degenerate triangles left out ([`Meshes::add`]).
+    ///
+    /// # Errors
+    ///
+    /// Those of [`Meshes::add`], with nothing added: an [`InvalidShape`] when the normals or
+    /// uvs are not one per position, then when an index is out of range, then when the store
+    /// would outgrow `u32` indices.
     pub fn add_mesh(
         &mut self,
         modelview: &Transform,
@@ -162,6 +168,17 @@ impl Scene {
     /// Freezes the parts and builds the BVH. The parts are checked first (in release builds
     /// too), so a scene that exists can always be rendered: one material index per shape, each
     /// naming a material.
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order, before the BVH is built:
+    /// - [`SceneError::MaterialCount`] when `shape_materials` does not have one entry per
+    ///   shape.
+    /// - [`SceneError::TooManyShapes`] when the shapes and mesh triangles together are more
+    ///   than a `u32` id can name.
+    /// - [`SceneError::UnknownMaterial`] for the first shape whose material index is not
+    ///   below `materials.len()`, then for the first mesh triangle whose mesh's is not (its
+    ///   primitive id counted after the shapes).
     pub fn new(parts: SceneParts) -> Result<Self, SceneError> {
         let (shapes, materials) = (parts.shapes.len(), parts.shape_materials.len());
         if shapes != materials {

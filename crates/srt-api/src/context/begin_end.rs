@@ -14,7 +14,12 @@ pub(super) struct PendingVertex {
 }
 
 impl Context {
-    /// Starts a primitive; `InvalidOperation` outside a scene or inside another primitive.
+    /// Starts a primitive.
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] inside another primitive (between `begin` and `end`).
+    /// - [`ApiError::InvalidOperation`] outside `begin_scene` … `end_scene`.
     pub fn begin(&mut self, primitive: Primitive) -> ApiResult {
         let r = self.outside_primitive().and_then(|_| {
             if self.building.is_none() {
@@ -28,7 +33,12 @@ impl Context {
         self.check(r)
     }
 
-    /// `begin` from the C API's code; an unknown code is `InvalidEnum`.
+    /// `begin` from the C API's code.
+    ///
+    /// # Errors
+    ///
+    /// [`ApiError::InvalidEnum`] when `code` is not `GL_TRIANGLES`, `GL_QUADS` or
+    /// `GL_POLYGON`; then those of [`Context::begin`].
     pub fn begin_code(&mut self, code: u32) -> ApiResult {
         let r = Primitive::try_from(code);
         let p = self.check(r)?;
@@ -37,6 +47,10 @@ impl Context {
 
     /// Sets the current normal. Vertices given after a normal inside `begin`/`end` carry it
     /// (smooth shading); a triangle without normals on all its vertices is shaded flat.
+    ///
+    /// # Errors
+    ///
+    /// [`ApiError::InvalidValue`] when a component is not finite; the normal is not changed.
     pub fn normal3(&mut self, x: Real, y: Real, z: Real) -> ApiResult {
         let r = finite(&[x, y, z]).map(|_| {
             self.current_normal = Vec3::new(x, y, z);
@@ -46,6 +60,10 @@ impl Context {
     }
 
     /// Sets the current texture coordinates; like normals, vertices after it carry them.
+    ///
+    /// # Errors
+    ///
+    /// [`ApiError::InvalidValue`] when a coordinate is not finite; they are not changed.
     pub fn tex_coord2(&mut self, s: Real, t: Real) -> ApiResult {
         let r = finite(&[s, t]).map(|_| {
             self.current_uv = Vec2::new(s, t);
@@ -54,8 +72,15 @@ impl Context {
         self.check(r)
     }
 
-    /// Adds a vertex, placed by the modelview current now; `InvalidOperation` outside
-    /// `begin`/`end`.
+    /// Adds a vertex, placed by the modelview current now.
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order; no vertex is added on error:
+    /// - [`ApiError::InvalidValue`] when a coordinate is not finite.
+    /// - [`ApiError::InvalidValue`] when the modelview is singular or not finite.
+    /// - [`ApiError::InvalidOperation`] outside `begin` … `end`.
+    /// - [`ApiError::OutOfMemory`] when the primitive's vertex list cannot grow.
     pub fn vertex3(&mut self, x: Real, y: Real, z: Real) -> ApiResult {
         let r = (|| {
             finite(&[x, y, z])?;
@@ -81,9 +106,24 @@ impl Context {
     /// per-vertex normals and texture coordinates; a polygon without them becomes one planar
     /// polygon, with them a fan of triangles (GL polygons are convex). The triangles go into
     /// meshes over the primitive's vertices (one mesh for each run of triangles with the same
-    /// attributes: normals on all three corners or not, uvs likewise), in order.
-    /// `InvalidOperation` outside `begin`/`end`; `InvalidValue` if a shape is degenerate (the
-    /// others are still made).
+    /// attributes: normals on all three corners or not, uvs likewise), in order. Vertices
+    /// left over after the last whole triangle or quad are ignored.
+    ///
+    /// # Errors
+    ///
+    /// [`ApiError::InvalidOperation`] outside `begin` … `end`, with nothing made. Otherwise
+    /// the primitive ends, the shapes that can be made are made, and the first of these
+    /// errors is returned:
+    /// - for a polygon without normals or uvs: [`ApiError::InvalidValue`] when the modelview
+    ///   is singular or not finite, [`ApiError::InvalidShape`] with the reason
+    ///   [`Polygon::new`] gives (fewer than 3 vertices, zero area, a vertex off the plane),
+    ///   or [`ApiError::OutOfMemory`] when the shape list cannot grow;
+    /// - for a polygon with normals or uvs: [`ApiError::InvalidValue`] for fewer than 3
+    ///   vertices;
+    /// - for the triangles, in order of the meshes: [`ApiError::OutOfMemory`] when the
+    ///   material list cannot grow, [`ApiError::InvalidShape`] when the mesh store would
+    ///   outgrow `u32` indices, or [`ApiError::InvalidValue`] when a triangle is degenerate
+    ///   (as [`Triangle::new`] would refuse it; the others of its mesh are still made).
     pub fn end(&mut self) -> ApiResult {
         let Some((primitive, vertices)) = self.primitive.take() else {
             return self.check(Err(ApiError::InvalidOperation));

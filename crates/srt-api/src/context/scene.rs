@@ -4,7 +4,12 @@ use super::*;
 use srt_core::shape::MeshData;
 
 impl Context {
-    /// Starts a scene; `InvalidOperation` if one is already begun.
+    /// Starts a scene.
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidOperation`] when a scene is already begun.
     pub fn begin_scene(&mut self) -> ApiResult {
         let r = self.outside_primitive().and_then(|_| {
             if self.building.is_some() {
@@ -26,7 +31,14 @@ impl Context {
     }
 
     /// Ends the scene: freezes the shapes with the lights, camera, clear colour and lighting
-    /// state as they are now, and builds the BVH. `InvalidOperation` if no scene was begun.
+    /// state as they are now, and builds the BVH.
+    ///
+    /// # Errors
+    ///
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end` (the scene stays open).
+    /// - [`ApiError::InvalidOperation`] when no scene was begun.
+    /// - [`ApiError::InvalidOperation`] if [`Scene::new`] refuses the parts, which the
+    ///   builder keeps consistent, so that would be a bug; the scene is then closed.
     pub fn end_scene(&mut self) -> ApiResult<Arc<Scene>> {
         let r = self.outside_primitive().and_then(|_| {
             let mut parts = self.building.take().ok_or(ApiError::InvalidOperation)?;
@@ -58,13 +70,28 @@ impl Context {
         self.scene.as_ref()
     }
 
-    /// Renders the last scene with the current settings. `InvalidOperation` while a scene is
-    /// being built or when none was ended; `InvalidValue` when the camera is singular.
+    /// Renders the last scene with the current settings.
+    ///
+    /// # Errors
+    ///
+    /// Those of [`Context::render_with`].
     pub fn render(&mut self) -> ApiResult<RenderOutput> {
         self.render_with(&|_, _, _| {})
     }
 
     /// [`Context::render`] with a callback for each finished tile (progress, windows).
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order:
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidOperation`] while a scene is being built.
+    /// - [`ApiError::InvalidOperation`] when no scene was ended.
+    /// - [`ApiError::InvalidValue`] when the renderer refuses the camera (a singular pose or
+    ///   lens: [`render::RenderError::SingularCamera`]).
+    /// - [`ApiError::OutOfMemory`] when the frame buffer, a tile's buffer or a thread pool
+    ///   of [`Context::threads`] threads cannot be had ([`render::RenderError::OutOfMemory`],
+    ///   [`render::RenderError::Threads`]); the render stops and no image is returned.
     pub fn render_with(
         &mut self,
         on_tile: &(dyn Fn(&render::Tile, usize, usize) + Sync),
@@ -102,17 +129,51 @@ impl Context {
     }
 
     /// A sphere under the current modelview (an ellipsoid under a non-uniform one).
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order; nothing is added on error:
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when the modelview is singular or not finite.
+    /// - [`ApiError::InvalidOperation`] outside `begin_scene` … `end_scene`.
+    /// - [`ApiError::InvalidShape`] with the reason [`Sphere::new`] gives: a radius that is
+    ///   not positive and finite, or a centre that is not finite.
+    /// - [`ApiError::OutOfMemory`] when the scene's shape list cannot grow.
     pub fn create_sphere(&mut self, center: Vec3, radius: Real) -> ApiResult {
         self.add_shape(|mv| Ok(Shape::Sphere(Sphere::new(mv, center, radius)?)))
     }
 
     /// A planar polygon (3 or more vertices, convex or concave, counter-clockwise front).
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order; nothing is added on error:
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when the modelview is singular or not finite.
+    /// - [`ApiError::InvalidOperation`] outside `begin_scene` … `end_scene`.
+    /// - [`ApiError::InvalidShape`] with the reason [`Polygon::new`] gives: fewer than 3
+    ///   vertices, a vertex not finite after the modelview, zero area, or a vertex off the
+    ///   plane.
+    /// - [`ApiError::OutOfMemory`] when the scene's shape list cannot grow.
     pub fn create_polygon(&mut self, vertices: &[Vec3]) -> ApiResult {
         self.add_shape(|mv| Ok(Shape::Polygon(Box::new(Polygon::new(mv, vertices)?))))
     }
 
     /// A box with `center` and `half_size`, turned about its centre by `orientation`
     /// (column-major; `None` for none), placed by the modelview.
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order; nothing is added on error:
+    /// - [`ApiError::InvalidValue`] when an entry of `orientation` is not finite.
+    /// - [`ApiError::InvalidShape`] ("box orientation matrix is singular") when
+    ///   `orientation` cannot be inverted.
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when the modelview is singular or not finite.
+    /// - [`ApiError::InvalidOperation`] outside `begin_scene` … `end_scene`.
+    /// - [`ApiError::InvalidShape`] with the reason [`OrientedBox::new`] gives: a half size
+    ///   that is not positive and finite, or a centre that is not finite.
+    /// - [`ApiError::OutOfMemory`] when the scene's shape list cannot grow.
     pub fn create_box(
         &mut self,
         center: Vec3,
@@ -139,6 +200,16 @@ impl Context {
     }
 
     /// An open cone or cylinder from `base` (radius `base_radius`) to `apex` (`apex_radius`).
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order; nothing is added on error:
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when the modelview is singular or not finite.
+    /// - [`ApiError::InvalidOperation`] outside `begin_scene` … `end_scene`.
+    /// - [`ApiError::InvalidShape`] with the reason [`Cone::new`] gives: a negative or
+    ///   non-finite radius, both radii zero, or base and apex at the same place or not finite.
+    /// - [`ApiError::OutOfMemory`] when the scene's shape list cannot grow.
     pub fn create_cone(
         &mut self,
         base: Vec3,
@@ -161,8 +232,18 @@ impl Context {
     /// vertices with optional per-vertex normals and texture coordinates, and index triples
     /// (see [`MeshData`]). Triangles that [`Context::create_triangle`] would refuse as
     /// degenerate are left out, which is not an error: their indices in `mesh.triangles` are
-    /// returned. `InvalidValue` (and nothing made) for an index out of range or normals or
-    /// uvs that are not one per position; `InvalidOperation` outside a scene.
+    /// returned.
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order; nothing is made on error:
+    /// - [`ApiError::InvalidValue`] when the modelview is singular or not finite.
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidOperation`] outside `begin_scene` … `end_scene`.
+    /// - [`ApiError::OutOfMemory`] when the scene's material list cannot grow.
+    /// - [`ApiError::InvalidShape`] with the reason [`Meshes::add`](srt_core::shape::Meshes::add)
+    ///   gives: normals or uvs that are not one per position, an index out of range, or a
+    ///   store that would outgrow `u32` indices.
     pub fn create_mesh(&mut self, mesh: &MeshData) -> ApiResult<Vec<usize>> {
         let r = (|| {
             let mv = self.modelview.transform().ok_or(ApiError::InvalidValue)?;
@@ -187,6 +268,17 @@ impl Context {
     }
 
     /// A triangle with optional per-vertex normals and texture coordinates.
+    ///
+    /// # Errors
+    ///
+    /// Checked in this order; nothing is added on error:
+    /// - [`ApiError::InvalidOperation`] between `begin` and `end`.
+    /// - [`ApiError::InvalidValue`] when the modelview is singular or not finite.
+    /// - [`ApiError::InvalidOperation`] outside `begin_scene` … `end_scene`.
+    /// - [`ApiError::InvalidShape`] with the reason [`Triangle::new`] gives, naming the
+    ///   vertex: a vertex not finite, zero area, a normal zero or not finite after the
+    ///   modelview, or a texture coordinate not finite.
+    /// - [`ApiError::OutOfMemory`] when the scene's shape list cannot grow.
     pub fn create_triangle(
         &mut self,
         vertices: [Vec3; 3],

@@ -71,9 +71,14 @@ impl Meshes {
     /// Adds `data` placed by `modelview`, with material index `material`. The triangles that
     /// [`Triangle::new`](super::Triangle::new) would refuse (non-finite or zero-area in world
     /// space, a zero or non-finite normal, non-finite texture coordinates) are left out, and
-    /// their indices in `data.triangles` returned. Fails, adding nothing, when an index is out
-    /// of range, the normals or uvs are not one per position, or the store would outgrow
-    /// `u32` indices.
+    /// their indices in `data.triangles` returned.
+    ///
+    /// # Errors
+    ///
+    /// An [`InvalidShape`], with nothing added, checked in this order:
+    /// - when `data.normals` or `data.uvs` is given and not one per position;
+    /// - when a triangle's index is not below `data.positions.len()`;
+    /// - when the store's vertices or triangles would be more than `u32` indices can name.
     pub fn add(
         &mut self,
         modelview: &Transform,

@@ -27,6 +27,8 @@ pub struct Bvh {
     nodes: Vec<Node>,
     indices: Vec<u32>,
     bounds: Aabb,
+    /// [`Bvh::depth`], kept so that a traversal takes a stack no larger than the tree needs.
+    depth: usize,
 }
 
 /// Children per node.
@@ -126,8 +128,19 @@ const TRAVERSAL_COST: Real = 2.0;
 /// The deepest a binary split sequence can get; deeper parts become leaves. Bounds the
 /// traversal stack (each node level pushes at most `WIDTH - 1` entries).
 const MAX_DEPTH: usize = 60;
+/// Entries of a traversal stack enough for a tree of [`Bvh::depth`] `depth`: a visit pushes at
+/// most `WIDTH - 1` entries more than it pops per node level, and there are `depth + 1`
+/// levels (one level of margin).
+const fn stack_len(depth: usize) -> usize {
+    (WIDTH - 1) * (depth + 2) + 2
+}
 /// Entries of the traversal stack: enough for `MAX_DEPTH + 1` node levels.
-const STACK: usize = (WIDTH - 1) * (MAX_DEPTH + 2) + 2;
+const STACK: usize = stack_len(MAX_DEPTH);
+/// Trees up to these depths traverse with a stack of their size: the stack is an array that
+/// is set to zero on every query, so one sized for the deepest tree allowed (3 KB in f64)
+/// cost more than the traversal of a shallow tree (gears.nff: twice the instructions).
+const SMALL_DEPTH: usize = 10;
+const MEDIUM_DEPTH: usize = 20;
 /// Nodes with at least this many primitives build their subtrees in parallel.
 const PARALLEL_MIN: usize = 4096;
 
@@ -302,11 +315,14 @@ impl Bvh {
             }
         }
         nodes.shrink_to_fit();
-        Self {
+        let mut bvh = Self {
             nodes,
             indices,
             bounds: root_bounds,
-        }
+            depth: 0,
+        };
+        bvh.depth = bvh.measure_depth();
+        bvh
     }
 
     /// Number of nodes (for statistics).
@@ -322,6 +338,11 @@ impl Bvh {
     /// The depth of the deepest leaf: the number of nodes above it less one (a leaf in the
     /// root node is depth 0, as is an empty tree).
     pub fn depth(&self) -> usize {
+        self.depth
+    }
+
+    /// [`Bvh::depth`], found by walking the tree.
+    fn measure_depth(&self) -> usize {
         let mut deepest = 0;
         let mut stack = Vec::new();
         if !self.nodes.is_empty() {
@@ -357,15 +378,35 @@ impl Bvh {
         ray: &Ray,
         t_min: Real,
         t_max: Real,
-        mut hit: impl FnMut(u32, Real) -> Option<Real>,
+        hit: impl FnMut(u32, Real) -> Option<Real>,
     ) -> Option<(u32, Real)> {
         if self.nodes.is_empty() {
             return None;
         }
+        match self.depth {
+            d if d <= SMALL_DEPTH => {
+                self.closest_in::<{ stack_len(SMALL_DEPTH) }>(ray, t_min, t_max, hit)
+            }
+            d if d <= MEDIUM_DEPTH => {
+                self.closest_in::<{ stack_len(MEDIUM_DEPTH) }>(ray, t_min, t_max, hit)
+            }
+            _ => self.closest_in::<STACK>(ray, t_min, t_max, hit),
+        }
+    }
+
+    /// [`Bvh::closest`] with a stack of `N` entries (at least `stack_len(self.depth)`).
+    #[inline]
+    fn closest_in<const N: usize>(
+        &self,
+        ray: &Ray,
+        t_min: Real,
+        t_max: Real,
+        mut hit: impl FnMut(u32, Real) -> Option<Real>,
+    ) -> Option<(u32, Real)> {
         let r = BoxRay::new(ray);
         let mut best: Option<(u32, Real)> = None;
         let mut limit = t_max;
-        let mut stack = [(0u32, 0u32, 0.0 as Real); STACK];
+        let mut stack = [(0u32, 0u32, 0.0 as Real); N];
         let mut top = 0usize;
         // The entry being visited: (link, count, entry t); count 0 is a node.
         let mut cur = (0u32, 0u32);
@@ -439,13 +480,33 @@ impl Bvh {
         ray: &Ray,
         t_min: Real,
         t_max: Real,
-        mut visit: impl FnMut(u32) -> Visit,
+        visit: impl FnMut(u32) -> Visit,
     ) -> bool {
         if self.nodes.is_empty() {
             return false;
         }
+        match self.depth {
+            d if d <= SMALL_DEPTH => {
+                self.visit_in::<{ stack_len(SMALL_DEPTH) }>(ray, t_min, t_max, visit)
+            }
+            d if d <= MEDIUM_DEPTH => {
+                self.visit_in::<{ stack_len(MEDIUM_DEPTH) }>(ray, t_min, t_max, visit)
+            }
+            _ => self.visit_in::<STACK>(ray, t_min, t_max, visit),
+        }
+    }
+
+    /// [`Bvh::visit`] with a stack of `N` entries (at least `stack_len(self.depth)`).
+    #[inline]
+    fn visit_in<const N: usize>(
+        &self,
+        ray: &Ray,
+        t_min: Real,
+        t_max: Real,
+        mut visit: impl FnMut(u32) -> Visit,
+    ) -> bool {
         let r = BoxRay::new(ray);
-        let mut stack = [0u32; STACK];
+        let mut stack = [0u32; N];
         stack[0] = 0;
         let mut top = 1usize;
         while top > 0 {

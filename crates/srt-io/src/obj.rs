@@ -524,6 +524,13 @@ fn load_mtl(
 /// Loads OBJ `text` from `path` (for `mtllib` lookups and messages) into `sink`: size, lens,
 /// camera, a light, then the faces. The scene is left open for the caller to end. Files it
 /// names are read with [`FilePolicy::default`] (no sandbox).
+///
+/// # Errors
+/// A [`LoadError`] at `file:line:col` saying what was expected: a malformed statement or
+/// number, an index out of range, more vertices or faces than the limits allow, an MTL file
+/// that is read but is not text or does not parse, or a call the sink refused (its
+/// `ApiError`). An MTL file or texture that cannot be read, degenerate faces and unknown
+/// statements are warnings in the report, not errors.
 pub fn load_obj(
     path: &Path,
     text: &str,
@@ -534,6 +541,10 @@ pub fn load_obj(
 }
 
 /// [`load_obj`], reading the files the OBJ names (MTL libraries, textures) by `policy`.
+///
+/// # Errors
+/// As [`load_obj`]. A file the OBJ names that `policy` refuses (outside the sandbox, not a
+/// regular file, too large) is a warning naming it, as an unreadable one is.
 pub fn load_obj_with(
     path: &Path,
     text: &str,

@@ -238,9 +238,21 @@ fn shapes_outside_a_scene_and_nesting_are_invalid_operations() {
     for v in [Vec3::ZERO, Vec3::X, Vec3::Y, Vec3::Z] {
         ctx.vertex3(v.x, v.y, v.z).unwrap();
     }
-    ctx.end().unwrap(); // one triangle; the fourth vertex is dropped, as in GL
+    // One triangle; the fourth vertex is dropped, as in GL.
+    ctx.end().unwrap();
+    // A degenerate triangle between begin and end says why and names its first vertex; the
+    // good one before it is still made.
+    ctx.begin(Primitive::Triangles).unwrap();
+    let (o, x, y) = (Vec3::ZERO, Vec3::X, Vec3::Y);
+    for v in [o, y, x, o, x, x * 2.0] {
+        ctx.vertex3(v.x, v.y, v.z).unwrap();
+    }
+    assert_eq!(
+        reason(ctx.end()),
+        "triangle has zero area or a vertex that is not finite (vertex 3)"
+    );
     let scene = ctx.end_scene().unwrap();
-    assert_eq!(scene.primitive_count(), 1);
+    assert_eq!(scene.primitive_count(), 2);
     assert_eq!(ctx.begin_code(0x9999), Err(ApiError::InvalidEnum));
 }
 

@@ -118,12 +118,13 @@ impl Context {
     ///   is singular or not finite, [`ApiError::InvalidShape`] with the reason
     ///   [`Polygon::new`] gives (fewer than 3 vertices, zero area, a vertex off the plane),
     ///   or [`ApiError::OutOfMemory`] when the shape list cannot grow;
-    /// - for a polygon with normals or uvs: [`ApiError::InvalidValue`] for fewer than 3
+    /// - for a polygon with normals or uvs: [`ApiError::InvalidShape`] for fewer than 3
     ///   vertices;
     /// - for the triangles, in order of the meshes: [`ApiError::OutOfMemory`] when the
     ///   material list cannot grow, [`ApiError::InvalidShape`] when the mesh store would
-    ///   outgrow `u32` indices, or [`ApiError::InvalidValue`] when a triangle is degenerate
-    ///   (as [`Triangle::new`] would refuse it; the others of its mesh are still made).
+    ///   outgrow `u32` indices, or [`ApiError::InvalidShape`] when a triangle is degenerate
+    ///   (as [`Triangle::new`] would refuse it), naming the triangle's first vertex in the
+    ///   order given; the other triangles are still made.
     pub fn end(&mut self) -> ApiResult {
         let Some((primitive, vertices)) = self.primitive.take() else {
             return self.check(Err(ApiError::InvalidOperation));
@@ -159,7 +160,9 @@ impl Context {
                     });
                 }
                 if vertices.len() < 3 {
-                    result = result.and(Err(ApiError::InvalidValue));
+                    result = result.and(Err(ApiError::InvalidShape(InvalidShape::new(
+                        "a polygon needs at least 3 vertices",
+                    ))));
                 }
             }
         }
@@ -176,7 +179,8 @@ impl Context {
     }
 
     /// The triangles `idx` over the vertices `v`, as meshes in world space: one for each run
-    /// of triangles with the same attributes. `InvalidValue` if any was degenerate.
+    /// of triangles with the same attributes. `InvalidShape` naming the first vertex (in the
+    /// order given) of the first degenerate triangle, if any was.
     fn meshes_from(&mut self, v: &[PendingVertex], idx: &[[usize; 3]]) -> ApiResult {
         let positions: Vec<Vec3> = v.iter().map(|p| p.transform.point(p.object)).collect();
         let normals: Vec<Vec3> = v
@@ -206,12 +210,12 @@ impl Context {
             };
             let r = self
                 .add_mesh(&Transform::IDENTITY, &mesh)
-                .and_then(|dropped| {
-                    if dropped.is_empty() {
-                        Ok(())
-                    } else {
-                        Err(ApiError::InvalidValue)
-                    }
+                .and_then(|dropped| match dropped.first() {
+                    None => Ok(()),
+                    Some(&k) => Err(ApiError::InvalidShape(
+                        InvalidShape::new("triangle has zero area or a vertex that is not finite")
+                            .at_vertex(idx[start + k][0]),
+                    )),
                 });
             if result.is_ok() {
                 result = r;

@@ -11,6 +11,7 @@
 
 mod bench;
 mod output;
+mod slurm;
 mod stats;
 mod view;
 
@@ -55,6 +56,9 @@ enum Command {
     /// Measure ray throughput on a mesh (OBJ): the workloads and camera of
     /// shared/bench/embree_bench.c, one line each, to compare with embree.sh.
     Bench(bench::BenchArgs),
+    /// Render a scene file on a Slurm cluster: an array job of --tasks parts and a job that
+    /// merges them into -o OUT (the bytes of srt render with the same options).
+    Slurm(slurm::SlurmArgs),
 }
 
 #[derive(Args, Debug, Clone)]
@@ -248,6 +252,7 @@ fn main() -> ExitCode {
     safety::remove_temporary_files_on_signals();
     let result = match cli.command {
         Some(Command::Bench(args)) => bench::run(args),
+        Some(Command::Slurm(args)) => slurm::run(args),
         command => run(Cli { command, ..cli }),
     };
     match result {
@@ -297,6 +302,7 @@ fn parse_options(cli: Cli) -> Result<Plan, Failure> {
         None => (None, cli.output),
         Some(Command::Render { scene, output }) => (Some(scene), output),
         Some(Command::Bench(_)) => return Err(Failure::usage("srt bench does not render")),
+        Some(Command::Slurm(_)) => return Err(Failure::usage("srt slurm renders on Slurm")),
     };
     check_options(&opts, scene.is_some()).map_err(Failure::usage)?;
     let (out, format) =

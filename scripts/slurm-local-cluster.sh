@@ -25,11 +25,9 @@ SRT_SLURM_NODES=${SRT_SLURM_NODES:-4}
 # Succeeds when the daemons are installed or could be installed; otherwise prints why not
 # (the reason a test gives when it skips) and fails.
 srt_slurm_available() {
-  local missing=()
-  local cmd
+  local missing=() cmd PATH=$PATH:/usr/sbin:/sbin
   for cmd in slurmctld slurmd sbatch squeue scontrol sinfo munged mungekey; do
-    command -v "$cmd" >/dev/null 2>&1 || PATH=$PATH:/usr/sbin:/sbin command -v "$cmd" >/dev/null 2>&1 ||
-      missing+=("$cmd")
+    command -v "$cmd" >/dev/null 2>&1 || missing+=("$cmd")
   done
   if [ "$(id -u)" != 0 ]; then
     echo "not root: this throwaway cluster runs its daemons and jobs as root"
@@ -115,7 +113,7 @@ SelectType=select/cons_tres
 SelectTypeParameters=CR_Core
 ReturnToService=2
 MinJobAge=600
-SchedulerParameters=sched_min_interval=0
+SchedulerParameters=batch_sched_delay=0,sched_min_interval=0
 SlurmdParameters=config_overrides
 NodeName=n[1-$n] NodeHostname=$host NodeAddr=127.0.0.1 Port=[$((port + 1))-$((port + n))] CPUs=2 RealMemory=1000
 PartitionName=srt Nodes=n[1-$n] Default=YES MaxTime=60 State=UP

@@ -766,7 +766,8 @@ fn wait(job: &Job, submitted: &Submitted, before: Option<SystemTime>) -> Result<
     }
     let mut problems = Vec::new();
     if let Some((id, parts)) = &submitted.render {
-        let states = job_states(id);
+        let mut states = job_states(id);
+        states.sort();
         for (task, state, code) in &states {
             if parts.contains(task) && state != "COMPLETED" {
                 problems.push(format!(
@@ -808,7 +809,7 @@ fn wait(job: &Job, submitted: &Submitted, before: Option<SystemTime>) -> Result<
     }
     let how = match merge_state {
         Some((state, code)) if state == "CANCELLED" && !problems.is_empty() => {
-            format!("was cancelled ({state}, exit code {code}) as a task failed")
+            format!("was cancelled as a task failed ({state}, exit code {code})")
         }
         Some((state, code)) => format!("ended {state} (exit code {code})"),
         None => "left the queue".into(),
@@ -818,7 +819,7 @@ fn wait(job: &Job, submitted: &Submitted, before: Option<SystemTime>) -> Result<
         message += "\nsrt: ";
     }
     message += &format!(
-        "merge job {} {how} without writing {}",
+        "the merge job {} did not write {}: it {how}",
         submitted.merge,
         job.out.display()
     );

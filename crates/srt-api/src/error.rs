@@ -62,7 +62,9 @@ impl From<srt_core::render::RenderError> for ApiError {
         use srt_core::render::RenderError;
         match e {
             RenderError::Threads(_) | RenderError::OutOfMemory(_) => ApiError::OutOfMemory,
-            RenderError::BadSize(..) | RenderError::SingularCamera => ApiError::InvalidValue,
+            RenderError::BadSize(..)
+            | RenderError::SingularCamera
+            | RenderError::OutsideImage(_) => ApiError::InvalidValue,
         }
     }
 }

@@ -126,6 +126,8 @@ pub enum RenderError {
     Threads(String),
     /// The frame buffer (this many bytes) or a tile's buffer could not be had.
     OutOfMemory(u64),
+    /// The region or tile to render does not lie inside the image.
+    OutsideImage(PixelBounds),
 }
 
 impl std::fmt::Display for RenderError {
@@ -138,6 +140,11 @@ impl std::fmt::Display for RenderError {
                 f,
                 "out of memory: the frame buffer needs {bytes} bytes ({:.1} GiB)",
                 *bytes as f64 / (1u64 << 30) as f64
+            ),
+            RenderError::OutsideImage(b) => write!(
+                f,
+                "pixels {},{} to {},{} are not all inside the image",
+                b.x0, b.y0, b.x1, b.y1
             ),
         }
     }
@@ -211,48 +218,227 @@ pub fn render_with(
     settings: &RenderSettings,
     on_tile: &(dyn Fn(&Tile, usize, usize) + Sync),
 ) -> Result<RenderOutput, RenderError> {
-    let start = Instant::now();
     let (w, h) = (settings.width, settings.height);
-    if w == 0 || h == 0 || (w as u64 * h as u64) > MAX_PIXELS {
-        return Err(RenderError::BadSize(w, h));
+    let full = PixelBounds::new(0, 0, w, h).ok_or(RenderError::BadSize(w, h))?;
+    render_region_with(scene, settings, full, on_tile)
+}
+
+/// A rectangle of an image's pixels: columns `x0..x1` and rows `y0..y1`, half-open (so
+/// `x1 - x0` is the width) and counted from the top-left corner, as [`Tile`]s are; never
+/// empty. pbrt's `--pixelbounds`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct PixelBounds {
+    x0: u32,
+    y0: u32,
+    x1: u32,
+    y1: u32,
+}
+
+impl PixelBounds {
+    /// The rectangle of columns `x0..x1` and rows `y0..y1`; `None` when it is empty
+    /// (`x0 >= x1` or `y0 >= y1`).
+    pub fn new(x0: u32, y0: u32, x1: u32, y1: u32) -> Option<Self> {
+        (x0 < x1 && y0 < y1).then_some(Self { x0, y0, x1, y1 })
     }
-    let rays = scene
-        .camera()
-        .ray_generator(w, h)
-        .ok_or(RenderError::SingularCamera)?;
+
+    /// Left column.
+    pub fn x0(&self) -> u32 {
+        self.x0
+    }
+
+    /// Top row.
+    pub fn y0(&self) -> u32 {
+        self.y0
+    }
+
+    /// One past the right column.
+    pub fn x1(&self) -> u32 {
+        self.x1
+    }
+
+    /// One past the bottom row.
+    pub fn y1(&self) -> u32 {
+        self.y1
+    }
+
+    /// Width in pixels (at least 1).
+    pub fn width(&self) -> u32 {
+        self.x1 - self.x0
+    }
+
+    /// Height in pixels (at least 1).
+    pub fn height(&self) -> u32 {
+        self.y1 - self.y0
+    }
+
+    /// The number of pixels.
+    pub fn area(&self) -> u64 {
+        self.width() as u64 * self.height() as u64
+    }
+
+    /// Whether the rectangle lies inside a `width`×`height` image.
+    pub fn fits(&self, width: u32, height: u32) -> bool {
+        self.x1 <= width && self.y1 <= height
+    }
+
+    /// The pixels both rectangles hold, if any.
+    pub fn intersection(&self, other: &Self) -> Option<Self> {
+        Self::new(
+            self.x0.max(other.x0),
+            self.y0.max(other.y0),
+            self.x1.min(other.x1),
+            self.y1.min(other.y1),
+        )
+    }
+
+    /// The rectangle cut into tiles of `size`×`size` pixels (`size` 0 counts as 1) from its
+    /// top-left corner, row by row; the last column and row of tiles may be narrower.
+    pub fn tiles(&self, size: u32) -> impl Iterator<Item = PixelBounds> {
+        let size = size.max(1);
+        let b = *self;
+        (0..b.height().div_ceil(size)).flat_map(move |ty| {
+            (0..b.width().div_ceil(size)).map(move |tx| {
+                let (x0, y0) = (b.x0 + tx * size, b.y0 + ty * size);
+                PixelBounds {
+                    x0,
+                    y0,
+                    x1: (x0 + size).min(b.x1),
+                    y1: (y0 + size).min(b.y1),
+                }
+            })
+        })
+    }
+}
+
+/// [`render_with`] of the pixels in `region` only: the image has the region's size and each
+/// of its pixels the value it has in the whole image (a pixel depends only on the scene, the
+/// settings and its position, adaptive super sampling included), so regions rendered apart
+/// and put together give the whole image's values exactly. The tiles handed to `on_tile`
+/// carry their place in the whole image.
+///
+/// # Errors
+///
+/// As [`render_with`], checked in its order; [`RenderError::OutsideImage`] right after
+/// `BadSize` when `region` does not lie inside the `settings.width`×`settings.height` image.
+pub fn render_region_with(
+    scene: &Scene,
+    settings: &RenderSettings,
+    region: PixelBounds,
+    on_tile: &(dyn Fn(&Tile, usize, usize) + Sync),
+) -> Result<RenderOutput, RenderError> {
+    let start = Instant::now();
+    let (w, h) = (region.width(), region.height());
+    check_region(settings, region)?;
+    let rays = ray_generator(scene, settings)?;
     // The frame buffer is had (or refused) before any work, and tiles are copied into it as
     // they finish, so the image is held once.
     let frame =
         Image::try_new(w, h, [0.0; 4]).ok_or(RenderError::OutOfMemory(Image::bytes_for(w, h)))?;
-    let ts = settings.tile_size.max(1);
-    let mut tiles: Vec<(u32, u32)> = Vec::new();
-    let count = h.div_ceil(ts) as usize * w.div_ceil(ts) as usize;
+    let ts = settings.tile_size;
+    let mut tiles: Vec<PixelBounds> = Vec::new();
+    let count = h.div_ceil(ts.max(1)) as usize * w.div_ceil(ts.max(1)) as usize;
     tiles
         .try_reserve_exact(count)
         .map_err(|_| RenderError::OutOfMemory(Image::bytes_for(w, h)))?;
-    tiles.extend(
-        (0..h.div_ceil(ts)).flat_map(|ty| (0..w.div_ceil(ts)).map(move |tx| (tx * ts, ty * ts))),
-    );
+    tiles.extend(region.tiles(ts));
+    let image = std::sync::Mutex::new(frame);
+    let rays = trace_tiles(scene, settings, &rays, &tiles, &|tile, done, total| {
+        on_tile(tile, done, total);
+        let mut frame = image.lock().unwrap_or_else(|e| e.into_inner());
+        for row in 0..tile.height {
+            for col in 0..tile.width {
+                frame.set_pixel(
+                    tile.x - region.x0 + col,
+                    tile.y - region.y0 + row,
+                    tile.pixels[(row * tile.width + col) as usize],
+                );
+            }
+        }
+    })?;
+    Ok(RenderOutput {
+        image: image.into_inner().unwrap_or_else(|e| e.into_inner()),
+        rays,
+        elapsed: start.elapsed(),
+    })
+}
+
+/// `BadSize` unless the settings' image is renderable.
+fn check_size(settings: &RenderSettings) -> Result<(), RenderError> {
+    let (w, h) = (settings.width, settings.height);
+    if w == 0 || h == 0 || (w as u64 * h as u64) > MAX_PIXELS {
+        return Err(RenderError::BadSize(w, h));
+    }
+    Ok(())
+}
+
+/// The size and region checks of [`render_region_with`].
+fn check_region(settings: &RenderSettings, region: PixelBounds) -> Result<(), RenderError> {
+    check_size(settings)?;
+    if !region.fits(settings.width, settings.height) {
+        return Err(RenderError::OutsideImage(region));
+    }
+    Ok(())
+}
+
+/// Renders the given tiles of the `settings.width`×`settings.height` image (in any order, on
+/// the worker threads) and hands each to `on_tile(tile, done, total)` as it finishes, without
+/// assembling an image: for callers that keep tiles themselves (a checkpoint file that
+/// resumes a render, a window). Returns the rays traced. Each pixel has the value it has in
+/// [`render_with`]'s image, whatever the tiles are.
+///
+/// # Errors
+///
+/// As [`render_with`], checked in its order, without the frame buffer;
+/// [`RenderError::OutsideImage`] (the first such tile) right after `BadSize` when a tile does
+/// not lie inside the image.
+pub fn render_tiles(
+    scene: &Scene,
+    settings: &RenderSettings,
+    tiles: &[PixelBounds],
+    on_tile: &(dyn Fn(&Tile, usize, usize) + Sync),
+) -> Result<RayCounts, RenderError> {
+    check_size(settings)?;
+    if let Some(outside) = tiles
+        .iter()
+        .find(|t| !t.fits(settings.width, settings.height))
+    {
+        return Err(RenderError::OutsideImage(*outside));
+    }
+    let rays = ray_generator(scene, settings)?;
+    trace_tiles(scene, settings, &rays, tiles, on_tile)
+}
+
+/// The camera's rays for the settings' image size; `SingularCamera` if it has none.
+fn ray_generator(
+    scene: &Scene,
+    settings: &RenderSettings,
+) -> Result<crate::camera::RayGenerator, RenderError> {
+    scene
+        .camera()
+        .ray_generator(settings.width, settings.height)
+        .ok_or(RenderError::SingularCamera)
+}
+
+/// Renders checked tiles on the worker threads, each handed to `on_tile` when done.
+fn trace_tiles(
+    scene: &Scene,
+    settings: &RenderSettings,
+    rays: &crate::camera::RayGenerator,
+    tiles: &[PixelBounds],
+    on_tile: &(dyn Fn(&Tile, usize, usize) + Sync),
+) -> Result<RayCounts, RenderError> {
     let total = tiles.len();
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let image = std::sync::Mutex::new((frame, RayCounts::default()));
+    let counts = std::sync::Mutex::new(RayCounts::default());
     let work = || {
-        tiles.par_iter().try_for_each(|&(x, y)| {
-            let tile = render_tile(scene, settings, &rays, x, y, ts.min(w - x), ts.min(h - y))?;
+        tiles.par_iter().try_for_each(|b| {
+            let tile = render_tile(scene, settings, rays, b.x0, b.y0, b.width(), b.height())?;
             let n = done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1;
             on_tile(&tile, n, total);
-            let mut guard = image.lock().unwrap_or_else(|e| e.into_inner());
-            let (frame, counts) = &mut *guard;
-            counts.add(&tile.rays);
-            for row in 0..tile.height {
-                for col in 0..tile.width {
-                    frame.set_pixel(
-                        tile.x + col,
-                        tile.y + row,
-                        tile.pixels[(row * tile.width + col) as usize],
-                    );
-                }
-            }
+            counts
+                .lock()
+                .unwrap_or_else(|e| e.into_inner())
+                .add(&tile.rays);
             Ok(())
         })
     };
@@ -265,12 +451,7 @@ pub fn render_with(
             .map_err(|e| RenderError::Threads(e.to_string()))?
             .install(work)
     }?;
-    let (image, counts) = image.into_inner().unwrap_or_else(|e| e.into_inner());
-    Ok(RenderOutput {
-        image,
-        rays: counts,
-        elapsed: start.elapsed(),
-    })
+    Ok(counts.into_inner().unwrap_or_else(|e| e.into_inner()))
 }
 
 /// Clamps a sample to [0, 1] (each sample is clamped before averaging).
@@ -453,6 +634,108 @@ mod tests {
         parts.background = Rgba::new(0.0, 0.0, 1.0, 1.0);
         parts.lighting = lighting;
         Scene::new(parts).unwrap()
+    }
+
+    #[test]
+    fn tiles_cover_a_region_exactly_once() {
+        let region = PixelBounds::new(3, 5, 40, 22).unwrap();
+        let mut hits = vec![0u8; 64 * 32];
+        for t in region.tiles(16) {
+            assert!(
+                t.intersection(&region) == Some(t),
+                "{t:?} leaves the region"
+            );
+            for y in t.y0()..t.y1() {
+                for x in t.x0()..t.x1() {
+                    hits[(y * 64 + x) as usize] += 1;
+                }
+            }
+        }
+        for y in 0..32 {
+            for x in 0..64 {
+                let inside = (3..40).contains(&x) && (5..22).contains(&y);
+                assert_eq!(hits[(y * 64 + x) as usize], inside as u8, "pixel {x},{y}");
+            }
+        }
+        assert_eq!(
+            region.tiles(0).count() as u64,
+            region.area(),
+            "size 0 counts as 1"
+        );
+        assert!(PixelBounds::new(2, 0, 2, 5).is_none(), "empty");
+    }
+
+    #[test]
+    fn a_region_holds_the_whole_image_pixels_for_every_sampling() {
+        let material = crate::material::Material {
+            diffuse: Rgba::new(1.0, 0.5, 0.0, 1.0),
+            ..Default::default()
+        };
+        let scene = sphere_scene(material, true);
+        for sampling in [
+            Sampling::Single,
+            Sampling::Jittered { n: 3, seed: 7 },
+            Sampling::Adaptive {
+                n: 3,
+                threshold: 0.1,
+            },
+        ] {
+            let settings = RenderSettings {
+                width: 37,
+                height: 29,
+                sampling,
+                tile_size: 8,
+                ..RenderSettings::default()
+            };
+            let whole = render(&scene, &settings).unwrap().image;
+            // Regions that cut tiles and the silhouette, a single pixel and the whole image.
+            for (x0, y0, x1, y1) in [
+                (5, 3, 30, 20),
+                (0, 14, 37, 15),
+                (36, 28, 37, 29),
+                (0, 0, 37, 29),
+            ] {
+                let region = PixelBounds::new(x0, y0, x1, y1).unwrap();
+                let part = render_region_with(&scene, &settings, region, &|_, _, _| {})
+                    .unwrap()
+                    .image;
+                assert_eq!((part.width(), part.height()), (x1 - x0, y1 - y0));
+                for y in y0..y1 {
+                    for x in x0..x1 {
+                        assert_eq!(
+                            part.pixel(x - x0, y - y0),
+                            whole.pixel(x, y),
+                            "{sampling:?} pixel {x},{y} of {region:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn regions_and_tiles_outside_the_image_are_refused() {
+        let scene = sphere_scene(crate::material::Material::default(), false);
+        let settings = RenderSettings {
+            width: 10,
+            height: 10,
+            ..RenderSettings::default()
+        };
+        let outside = PixelBounds::new(5, 5, 11, 10).unwrap();
+        let err = render_region_with(&scene, &settings, outside, &|_, _, _| {}).unwrap_err();
+        assert_eq!(err, RenderError::OutsideImage(outside));
+        let inside = PixelBounds::new(0, 0, 4, 4).unwrap();
+        let err = render_tiles(&scene, &settings, &[inside, outside], &|_, _, _| {}).unwrap_err();
+        assert_eq!(err, RenderError::OutsideImage(outside));
+        // The tiles rendered are handed over, with their place.
+        let seen = std::sync::Mutex::new(Vec::new());
+        render_tiles(&scene, &settings, &[inside], &|t, done, total| {
+            seen.lock()
+                .unwrap()
+                .push((t.x, t.y, t.width, t.height, done, total));
+        })
+        .unwrap();
+        assert_eq!(*seen.lock().unwrap(), vec![(0, 0, 4, 4, 1, 1)]);
     }
 
     #[test]

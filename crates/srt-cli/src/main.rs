@@ -10,16 +10,23 @@
 //! ([`stats`]).
 
 mod bench;
+mod checkpoint;
+mod merge;
 mod output;
+mod part;
 mod stats;
+mod tiled;
 mod view;
 
 use clap::{ArgAction, Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
+use output::Target;
 use srt_api::{Context, SuperSamplingMode};
 use srt_core::image::{Image, ImageFormat, PngOptions};
 use srt_core::math::{Real, Vec3, Vec4};
-use srt_core::render::{display_aov, Aov, RayCounts, RenderOutput, Tile, MAX_PIXELS, MAX_SIDE};
+use srt_core::render::{
+    display_aov, Aov, PixelBounds, RayCounts, RenderOutput, Tile, MAX_PIXELS, MAX_SIDE,
+};
 use srt_window::Window;
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -50,11 +57,14 @@ enum Command {
         /// The scene file.
         scene: PathBuf,
         #[command(flatten)]
-        output: Output,
+        output: Box<Output>,
     },
     /// Measure ray throughput on a mesh (OBJ): the workloads and camera of
     /// shared/bench/embree_bench.c, one line each, to compare with embree.sh.
     Bench(bench::BenchArgs),
+    /// Put partial images (.srtpart, from --tile or --region) together into the image a
+    /// one-machine render writes, checking that they are of one render and cover it once.
+    Merge(merge::MergeArgs),
 }
 
 #[derive(Args, Debug, Clone)]
@@ -103,6 +113,37 @@ struct Output {
     /// Show the image in a window as it renders (Esc or the close button ends).
     #[arg(long)]
     window: bool,
+    /// Render only the pixels of columns X0..X1 and rows Y0..Y1 of the image (half-open,
+    /// counted from the top-left, as pbrt's --pixelbounds): to an image of the region's size,
+    /// or to a .srtpart file for srt merge.
+    #[arg(long, value_parser = parse_region, value_name = "X0,Y0,X1,Y1", conflicts_with = "tile")]
+    region: Option<[u32; 4]>,
+    /// Render part I of N (counted from 0) to a .srtpart file (default
+    /// SCENE.part-I-of-N.srtpart) for srt merge: bands of rows dealt out in turn, so that the
+    /// parts take about the same time.
+    #[arg(long, value_parser = parse_tile, value_name = "I/N")]
+    tile: Option<(u32, u32)>,
+    /// Render N frames of a turntable, the camera orbiting the target (see --orbit), to
+    /// NAME_0000.png, NAME_0001.png, ... (NAME from -o or the scene).
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=100_000))]
+    frames: Option<u32>,
+    /// The turntable's sweep over all the frames, in degrees (default 360): frame I has the
+    /// eye turned by I×DEGREES/N about the axis through the target along the up vector,
+    /// counter-clockwise seen from above; the scene and its lights stay.
+    #[arg(long, requires = "frames", allow_hyphen_values = true, value_parser = parse_orbit)]
+    orbit: Option<f64>,
+    /// Render only frame I (counted from 0) of --frames: one frame is one task.
+    #[arg(long, requires = "frames")]
+    frame: Option<u32>,
+    /// Keep finished tiles in FILE as they are done; an interrupted render (Ctrl-C, a kill)
+    /// run again with the same command and FILE continues from them, with the same bytes.
+    /// Removed once the output is written.
+    #[arg(long, value_name = "FILE")]
+    checkpoint: Option<PathBuf>,
+    /// Write the output every SECONDS (default 5) while rendering: the tiles done so far,
+    /// black elsewhere (write --write-partial=SECONDS before the scene name).
+    #[arg(long, value_name = "SECONDS", num_args = 0..=1, default_missing_value = "5", value_parser = parse_seconds)]
+    write_partial: Option<f64>,
     /// Camera position X,Y,Z, replacing the file's (OBJ default: framing the mesh from the
     /// front). A view straight along the up direction gets another up vector.
     #[arg(long, value_parser = parse_vec3, allow_hyphen_values = true)]
@@ -145,6 +186,48 @@ fn parse_size(s: &str) -> Result<(u32, u32), String> {
         ));
     }
     Ok((w, h))
+}
+
+fn parse_region(s: &str) -> Result<[u32; 4], String> {
+    let v: Vec<u32> = s
+        .split(',')
+        .map(|x| x.trim().parse::<u32>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| format!("'{s}' is not X0,Y0,X1,Y1 (pixel numbers)"))?;
+    match v[..] {
+        [x0, y0, x1, y1] if x0 < x1 && y0 < y1 => Ok([x0, y0, x1, y1]),
+        [_, _, _, _] => Err(format!(
+            "'{s}' is empty: X0 must be below X1 and Y0 below Y1 (the bounds are half-open)"
+        )),
+        _ => Err(format!("'{s}' is not X0,Y0,X1,Y1 (pixel numbers)")),
+    }
+}
+
+fn parse_tile(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("'{s}' is not I/N (part I of N, counted from 0)");
+    let (i, n) = s.split_once('/').ok_or_else(bad)?;
+    let (i, n): (u32, u32) = (i.parse().map_err(|_| bad())?, n.parse().map_err(|_| bad())?);
+    if n == 0 || i >= n {
+        return Err(format!(
+            "'{s}': I counts from 0 and must be below N (0/{n} to {}/{n})",
+            n.saturating_sub(1)
+        ));
+    }
+    Ok((i, n))
+}
+
+fn parse_orbit(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && v.abs() <= 36_000.0 => Ok(v),
+        _ => Err(format!("'{s}' is not an angle in degrees (at most 36000)")),
+    }
+}
+
+fn parse_seconds(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if (0.0..=86_400.0).contains(&v) => Ok(v),
+        _ => Err(format!("'{s}' is not a number of seconds from 0 to 86400")),
+    }
 }
 
 fn parse_fov(s: &str) -> Result<f64, String> {
@@ -226,13 +309,115 @@ struct SceneFile {
 }
 
 /// What the command line asks for, checked: the scene (`None` for the demo), the options,
-/// and where the image goes in which format.
+/// and where the image goes as what (for `--frames`, the name the frame names derive from).
 #[derive(Debug)]
 struct Plan {
     scene: Option<SceneFile>,
     opts: Output,
     out: PathBuf,
-    format: ImageFormat,
+    target: Target,
+}
+
+impl Plan {
+    /// The frames to render: `[None]` without `--frames`.
+    fn frames(&self) -> Vec<Option<u32>> {
+        match (self.opts.frames, self.opts.frame) {
+            (None, _) => vec![None],
+            (Some(_), Some(i)) => vec![Some(i)],
+            (Some(n), None) => (0..n).map(Some).collect(),
+        }
+    }
+
+    /// The output of `frame`: NAME_0007.EXT for frame 7 (more digits past 9999 frames).
+    fn frame_path(&self, path: &Path, frame: Option<u32>) -> PathBuf {
+        let (Some(i), Some(n)) = (frame, self.opts.frames) else {
+            return path.to_path_buf();
+        };
+        let digits = (n.saturating_sub(1).max(1).ilog10() as usize + 1).max(4);
+        let stem = path.file_stem().unwrap_or_default().to_string_lossy();
+        let mut name = format!("{stem}_{i:0digits$}");
+        if let Some(ext) = path.extension() {
+            name = format!("{name}.{}", ext.to_string_lossy());
+        }
+        path.with_file_name(name)
+    }
+
+    /// The encoding options of the image (applied at merge for a part).
+    fn write_options(&self) -> part::WriteOptions {
+        part::WriteOptions {
+            srgb: self.opts.srgb,
+            alpha: self.opts.alpha,
+            aov: self.opts.aov.clone(),
+        }
+    }
+
+    /// Whether the render is one whole image in one go, shown in the window if asked: no
+    /// region, part, checkpoint or partial writes.
+    fn in_one_go(&self) -> bool {
+        let o = &self.opts;
+        o.region.is_none()
+            && o.tile.is_none()
+            && o.checkpoint.is_none()
+            && o.write_partial.is_none()
+            && self.target != Target::Part
+    }
+
+    /// The rectangles this render makes of a `width`×`height` image.
+    fn rects(&self, width: u32, height: u32) -> Result<Vec<PixelBounds>, Failure> {
+        if let Some((i, n)) = self.opts.tile {
+            return part::tile_rects(width, height, i, n).map_err(Failure::usage);
+        }
+        let Some([x0, y0, x1, y1]) = self.opts.region else {
+            return Ok(PixelBounds::new(0, 0, width, height).into_iter().collect());
+        };
+        PixelBounds::new(x0, y0, x1, y1)
+            .filter(|r| r.fits(width, height))
+            .map(|r| vec![r])
+            .ok_or_else(|| {
+                Failure::usage(format!(
+                    "--region {x0},{y0},{x1},{y1} is not inside the {width}x{height} image"
+                ))
+            })
+    }
+
+    /// The hash of what the pixels depend on (see [`part`]): SRT's version and precision,
+    /// the scene's files, and the options that change pixels or their encoding, the frame
+    /// included; not the threads, the output, the part or the reporting options.
+    fn render_hash(&self, frame: Option<u32>) -> u64 {
+        let mut h = part::Fnv::default();
+        h.field(env!("CARGO_PKG_VERSION").as_bytes())
+            .field(&(std::mem::size_of::<Real>() as u64).to_le_bytes());
+        match &self.scene {
+            None => {
+                h.field(b"the demo");
+            }
+            Some(file) => {
+                h.field(file.text.as_bytes());
+                for input in output::inputs(&file.path, &file.text, &file.policy)
+                    .iter()
+                    .skip(1)
+                {
+                    h.field(input.to_string_lossy().as_bytes())
+                        .field(&std::fs::read(input).unwrap_or_default());
+                }
+            }
+        }
+        let o = Output {
+            output: None,
+            threads: 0,
+            window: false,
+            region: None,
+            tile: None,
+            frame,
+            checkpoint: None,
+            write_partial: None,
+            stats: false,
+            quiet: false,
+            ..self.opts.clone()
+        };
+        h.field(format!("{o:?}").as_bytes());
+        h.finish()
+    }
 }
 
 /// How long the scene took: parsing the file, and building (the BVH for a file, all of the
@@ -248,6 +433,7 @@ fn main() -> ExitCode {
     safety::remove_temporary_files_on_signals();
     let result = match cli.command {
         Some(Command::Bench(args)) => bench::run(args),
+        Some(Command::Merge(args)) => merge::run(args),
         command => run(Cli { command, ..cli }),
     };
     match result {
@@ -256,28 +442,48 @@ fn main() -> ExitCode {
     }
 }
 
-/// The steps: parse options → build scene → render → write, then the report.
+/// The steps: parse options → build scene → render → write, then the report; once for each
+/// frame.
 fn run(cli: Cli) -> Result<(), Failure> {
     let plan = parse_options(cli)?;
+    for frame in plan.frames() {
+        render_frame(&plan, frame)?;
+    }
+    Ok(())
+}
+
+/// Renders one frame (or the only image) and writes it.
+fn render_frame(plan: &Plan, frame: Option<u32>) -> Result<(), Failure> {
     let opts = &plan.opts;
+    let out = plan.frame_path(&plan.out, frame);
+    if let (Some(file), Some(_)) = (&plan.scene, frame) {
+        output::check_not_an_input(&out, &output::inputs(&file.path, &file.text, &file.policy))
+            .map_err(Failure::usage)?;
+    }
     let mut ctx = Context::default();
-    let times = build_scene(&mut ctx, &plan)?;
+    let times = build_scene(&mut ctx, plan, frame)?;
     let (w, h) = ctx.size();
+    let rects = plan.rects(w, h)?;
     let mut window = opts
         .window
         .then(|| Window::open("SRT: SDL Ray Tracer", w, h));
     if let Some(reason) = window.as_ref().and_then(Window::headless_reason) {
         eprintln!("srt: no window ({reason}); rendering to the file only");
     }
-    let RenderOutput {
-        image,
-        rays,
-        elapsed,
-    } = render(&mut ctx, window.as_mut(), opts.quiet)?;
-    write(image, ctx.render_settings().aov, &plan)?;
+    let (rays, elapsed) = if plan.in_one_go() {
+        let RenderOutput {
+            image,
+            rays,
+            elapsed,
+        } = render(&mut ctx, window.as_mut(), opts.quiet)?;
+        write(image, ctx.render_settings().aov, plan, &out)?;
+        (rays, elapsed)
+    } else {
+        render_tiled(&mut ctx, plan, frame, &rects, window.as_mut(), &out)?
+    };
     safety::output_written();
     if !opts.quiet {
-        eprintln!("{}", summary(&plan.out, (w, h), times, elapsed, rays));
+        eprintln!("{}", summary(&out, (w, h), times, elapsed, rays));
     }
     if opts.stats {
         if let Some(scene) = ctx.scene() {
@@ -290,18 +496,145 @@ fn run(cli: Cli) -> Result<(), Failure> {
     Ok(())
 }
 
+/// Step 3 and 4 for a region, a part, a checkpoint or partial writes: renders the rectangles
+/// tile by tile (through the checkpoint, showing them in the window for a whole image) and
+/// writes the image or the part.
+fn render_tiled(
+    ctx: &mut Context,
+    plan: &Plan,
+    frame: Option<u32>,
+    rects: &[PixelBounds],
+    window: Option<&mut Window>,
+    out: &Path,
+) -> Result<(RayCounts, Duration), Failure> {
+    let opts = &plan.opts;
+    let start = Instant::now();
+    let (w, h) = ctx.size();
+    let hash = plan.render_hash(frame);
+    let settings = ctx.render_settings();
+    let scene = ctx
+        .scene()
+        .cloned()
+        .ok_or_else(|| Failure::render("no scene was built"))?;
+    let checkpoint = match &opts.checkpoint {
+        Some(path) => {
+            let path = plan.frame_path(path, frame);
+            let cp = checkpoint::Checkpoint::open(&path, hash, (w, h)).map_err(Failure::usage)?;
+            safety::keep_on_signals(&path);
+            if !cp.done.is_empty() && !opts.quiet {
+                eprintln!(
+                    "srt: resuming from {}: {} tiles already rendered",
+                    path.display(),
+                    cp.done.len()
+                );
+            }
+            Some(cp)
+        }
+        None => None,
+    };
+    let partial_failed = std::sync::atomic::AtomicBool::new(false);
+    let write_partial = |canvas: &tiled::Canvas| {
+        if let Err(f) = write(canvas.first_image(), settings.aov, plan, out) {
+            if !partial_failed.swap(true, Ordering::Relaxed) {
+                eprintln!("srt: --write-partial: {}", f.message);
+            }
+        }
+    };
+    let progress = Progress::new(opts.quiet);
+    let on_tile = |t: &Tile, done: usize, total: usize| progress.tile(t, done, total);
+    let run = |observer: &(dyn Fn(&Tile, usize, usize) + Sync)| {
+        let extras = tiled::Extras {
+            checkpoint: checkpoint.as_ref(),
+            partial: opts
+                .write_partial
+                .map(|s| (Duration::from_secs_f64(s), &write_partial as _)),
+            on_tile: observer,
+        };
+        tiled::render(&scene, &settings, rects, extras)
+    };
+    let rendered = match window {
+        // A whole image, shown as it renders: the window wants it as a render's output.
+        Some(win) => {
+            let mut kept = None;
+            srt_window::render_showing(win, &on_tile, |observer| {
+                let r = run(observer).map_err(srt_api::ApiError::from)?;
+                let out = RenderOutput {
+                    image: r.canvas.first_image(),
+                    rays: r.rays,
+                    elapsed: start.elapsed(),
+                };
+                kept = Some(r);
+                Ok(out)
+            })
+            .map_err(|e| Failure::render(format!("rendering failed: {e}")))?;
+            kept.ok_or_else(|| Failure::render("rendering failed"))?
+        }
+        None => run(&on_tile).map_err(|e| Failure::render(format!("rendering failed: {e}")))?,
+    };
+    progress.finish();
+    if let Some(e) = &rendered.checkpoint_error {
+        eprintln!("srt: warning: could not record every tile in the checkpoint: {e}");
+    }
+    let rays = rendered.rays;
+    match plan.target {
+        Target::Image(_) => write(rendered.canvas.first_image(), settings.aov, plan, out)?,
+        Target::Part => {
+            let header = part::Header {
+                size: (w, h),
+                render: hash,
+                source: plan
+                    .scene
+                    .as_ref()
+                    .map_or("the demo".into(), |f| f.path.display().to_string()),
+                write: plan.write_options(),
+                which: match opts.tile {
+                    Some((index, count)) => part::Which::Tile { index, count },
+                    None => part::Which::Region,
+                },
+                rects: rects.to_vec(),
+            };
+            let part = part::Part {
+                header,
+                pixels: rendered.canvas.into_pixels(),
+            };
+            part.write(out)
+                .map_err(|e| Failure::render(format!("cannot write {}: {e}", out.display())))?;
+        }
+    }
+    if let Some(cp) = checkpoint {
+        let path = cp.path().to_path_buf();
+        if let Err(e) = cp.remove() {
+            eprintln!(
+                "srt: warning: cannot remove the checkpoint {}: {e}",
+                path.display()
+            );
+        }
+    }
+    Ok((rays, start.elapsed()))
+}
+
 /// Step 1: the options that cannot work and the output are refused before anything is read
 /// or rendered; then the scene file is read and the output checked against its inputs.
 fn parse_options(cli: Cli) -> Result<Plan, Failure> {
     let (scene, opts) = match cli.command {
         None => (None, cli.output),
-        Some(Command::Render { scene, output }) => (Some(scene), output),
-        Some(Command::Bench(_)) => return Err(Failure::usage("srt bench does not render")),
+        Some(Command::Render { scene, output }) => (Some(scene), *output),
+        Some(Command::Bench(_) | Command::Merge(_)) => {
+            return Err(Failure::usage("srt bench and srt merge do not render"))
+        }
     };
     check_options(&opts, scene.is_some()).map_err(Failure::usage)?;
-    let (out, format) =
-        output::decide(opts.output.as_deref(), scene.as_deref()).map_err(Failure::usage)?;
-    check_format(&opts, format).map_err(Failure::usage)?;
+    // A part's default name says which part it is.
+    let default_part = opts.tile.filter(|_| opts.output.is_none()).map(|(i, n)| {
+        let stem = scene
+            .as_deref()
+            .and_then(Path::file_stem)
+            .map_or("srt".into(), |s| s.to_string_lossy().into_owned());
+        PathBuf::from(format!("{stem}.part-{i}-of-{n}.{}", output::PART_EXTENSION))
+    });
+    let explicit = opts.output.as_deref().or(default_part.as_deref());
+    let (out, target) = output::decide(explicit, scene.as_deref()).map_err(Failure::usage)?;
+    check_target(&opts, target).map_err(Failure::usage)?;
     let scene = match scene {
         None => None,
         Some(path) => {
@@ -316,13 +649,13 @@ fn parse_options(cli: Cli) -> Result<Plan, Failure> {
         scene,
         opts,
         out,
-        format,
+        target,
     })
 }
 
 /// Step 2: the settings that the scene's aspect ratio and lens depend on, the scene (the
 /// file through the view overrides, or the demo), then the render options.
-fn build_scene(ctx: &mut Context, plan: &Plan) -> Result<BuildTimes, Failure> {
+fn build_scene(ctx: &mut Context, plan: &Plan, frame: Option<u32>) -> Result<BuildTimes, Failure> {
     let opts = &plan.opts;
     ctx.threads(opts.threads)
         .map_err(|e| Failure::usage(format!("--threads: {e}")))?;
@@ -334,7 +667,7 @@ fn build_scene(ctx: &mut Context, plan: &Plan) -> Result<BuildTimes, Failure> {
         .map_err(Failure::usage)?;
     let start = Instant::now();
     let build = match &plan.scene {
-        Some(file) => build_file(ctx, file, opts)?,
+        Some(file) => build_file(ctx, file, opts, orbit_angle(opts, frame))?,
         None => {
             // The demo is built by API calls, not parsed: all of its time is "build".
             srt_api::demo::original_demo(ctx).map_err(Failure::scene)?;
@@ -374,6 +707,7 @@ fn check_options(o: &Output, file: bool) -> Result<(), String> {
             ("--fov", o.fov.is_some()),
             ("--light", !o.light.is_empty()),
             ("--smooth", o.smooth.is_some()),
+            ("--frames", o.frames.is_some()),
         ];
         if let Some((name, _)) = given.iter().find(|(_, on)| *on) {
             return Err(format!(
@@ -392,17 +726,55 @@ fn check_options(o: &Output, file: bool) -> Result<(), String> {
     if o.jitter && o.adaptive.is_some() {
         return Err("--jitter and --adaptive cannot be used together".into());
     }
+    if let (Some(i), Some(n)) = (o.frame, o.frames) {
+        if i >= n {
+            return Err(format!(
+                "--frame {i}: frames count from 0, so the last of --frames {n} is {}",
+                n - 1
+            ));
+        }
+    }
+    if o.window && (o.region.is_some() || o.tile.is_some()) {
+        return Err("--window shows whole images: drop it for --region or --tile".into());
+    }
     Ok(())
 }
 
-/// Options the chosen file format cannot honour.
-fn check_format(o: &Output, format: ImageFormat) -> Result<(), String> {
-    if o.alpha && !matches!(format, ImageFormat::Png | ImageFormat::Exr) {
+/// Options the output cannot honour: a part is a .srtpart file, and an image's format has to
+/// hold what is asked of it.
+fn check_target(o: &Output, target: Target) -> Result<(), String> {
+    match target {
+        Target::Image(format) => {
+            if let Some((i, n)) = o.tile {
+                return Err(format!(
+                    "--tile writes a part: name a .srtpart output (-o part-{i}-of-{n}.srtpart) and put the parts together with srt merge"
+                ));
+            }
+            check_format(o.alpha, o.srgb, format)
+        }
+        Target::Part => {
+            if o.write_partial.is_some() {
+                return Err(
+                    "--write-partial writes images: a .srtpart is written once, complete (use --checkpoint to keep tiles while rendering)"
+                        .into(),
+                );
+            }
+            if o.window {
+                return Err("--window shows whole images, not .srtpart parts".into());
+            }
+            Ok(())
+        }
+    }
+}
+
+/// Encodings the chosen file format cannot honour (`--alpha`, `--srgb`).
+fn check_format(alpha: bool, srgb: bool, format: ImageFormat) -> Result<(), String> {
+    if alpha && !matches!(format, ImageFormat::Png | ImageFormat::Exr) {
         return Err(format!(
             "--alpha needs .png or .exr ({format:?} has no alpha channel)"
         ));
     }
-    if o.srgb && format != ImageFormat::Png {
+    if srgb && format != ImageFormat::Png {
         return Err(format!(
             "--srgb applies to .png only ({format:?} holds linear values)"
         ));
@@ -410,8 +782,20 @@ fn check_format(o: &Output, format: ImageFormat) -> Result<(), String> {
     Ok(())
 }
 
-/// Loads a scene file through the view overrides; returns the time the BVH build took.
-fn build_file(ctx: &mut Context, file: &SceneFile, o: &Output) -> Result<Duration, Failure> {
+/// The turntable angle of `frame` in degrees: I×`--orbit`/N.
+fn orbit_angle(o: &Output, frame: Option<u32>) -> Option<Real> {
+    let (i, n) = (frame?, o.frames?);
+    Some((o.orbit.unwrap_or(360.0) * i as f64 / n as f64) as Real)
+}
+
+/// Loads a scene file through the view overrides (the turntable angle among them); returns
+/// the time the BVH build took.
+fn build_file(
+    ctx: &mut Context,
+    file: &SceneFile,
+    o: &Output,
+    orbit: Option<Real>,
+) -> Result<Duration, Failure> {
     let SceneFile { path, text, policy } = file;
     let name = path.display().to_string();
     let view = view::ViewOverrides {
@@ -419,6 +803,7 @@ fn build_file(ctx: &mut Context, file: &SceneFile, o: &Output) -> Result<Duratio
         eye: o.eye.map(vec3),
         target: o.target.map(vec3),
         fov: o.fov.map(|f| f as Real),
+        orbit,
     };
     let mut sink = view::Overriding::new(ctx, view);
     let loaded = match srt_io::detect_format(text) {
@@ -487,19 +872,33 @@ fn add_lights(ctx: &mut Context, lights: &[[f64; 3]]) -> Result<(), String> {
     r.map_err(|e| format!("--light: {e}"))
 }
 
-/// Step 4: writes the image in the decided format: debug channels as raw values in float
-/// formats (depth as one channel in PFM) and as display colours, converted in place,
-/// otherwise.
-fn write(image: Image, aov: Option<Aov>, plan: &Plan) -> Result<(), Failure> {
-    let options = PngOptions {
-        alpha: plan.opts.alpha,
-        srgb: plan.opts.srgb,
+/// Step 4: writes the image to `out` in the plan's format (a part is written by
+/// [`render_tiled`]).
+fn write(image: Image, aov: Option<Aov>, plan: &Plan, out: &Path) -> Result<(), Failure> {
+    match plan.target {
+        Target::Image(format) => write_image(image, aov, &plan.write_options(), format, out),
+        Target::Part => Err(Failure::render("a part is not an image")),
+    }
+}
+
+/// Writes an image in `format`: debug channels as raw values in float formats (depth as one
+/// channel in PFM) and as display colours, converted in place, otherwise. `srt render` and
+/// `srt merge` both write through here, so their bytes agree.
+fn write_image(
+    image: Image,
+    aov: Option<Aov>,
+    options: &part::WriteOptions,
+    format: ImageFormat,
+    out: &Path,
+) -> Result<(), Failure> {
+    let png = PngOptions {
+        alpha: options.alpha,
+        srgb: options.srgb,
     };
-    let out = plan.out.as_path();
     let written = match aov {
-        Some(Aov::Depth) if plan.format == ImageFormat::Pfm => image.write_pfm_channel(out, 0),
-        Some(aov) if !plan.format.is_float() => display_aov(image, aov).save(out, options),
-        _ => image.save(out, options),
+        Some(Aov::Depth) if format == ImageFormat::Pfm => image.write_pfm_channel(out, 0),
+        Some(aov) if !format.is_float() => display_aov(image, aov).save(out, png),
+        _ => image.save(out, png),
     };
     written.map_err(|e| Failure::render(format!("cannot write {}: {e}", out.display())))
 }
@@ -529,14 +928,73 @@ fn apply_options(ctx: &mut Context, o: &Output) -> Result<(), String> {
                 .map_err(|e| e.to_string())?;
         }
     }
-    let aov = match o.aov.as_deref() {
+    ctx.aov(aov_named(o.aov.as_deref()))
+        .map_err(|e| format!("--aov: {e}"))?;
+    Ok(())
+}
+
+/// The debug channel of an `--aov` name (`None` for the colour).
+fn aov_named(name: Option<&str>) -> Option<Aov> {
+    match name {
         Some("depth") => Some(Aov::Depth),
         Some("normal") => Some(Aov::Normal),
         Some("id") => Some(Aov::Id),
         _ => None,
-    };
-    ctx.aov(aov).map_err(|e| format!("--aov: {e}"))?;
-    Ok(())
+    }
+}
+
+/// Progress on stderr: a bar on a terminal, a line at each quarter otherwise, nothing when
+/// quiet.
+struct Progress {
+    bar: Option<ProgressBar>,
+    quiet: bool,
+    last_quarter: AtomicUsize,
+    start: Instant,
+}
+
+impl Progress {
+    fn new(quiet: bool) -> Self {
+        let terminal = std::io::stderr().is_terminal();
+        let bar = (!quiet && terminal).then(|| {
+            let bar = ProgressBar::new(1);
+            if let Ok(style) = ProgressStyle::with_template(
+                "{bar:40} {percent:>3}% {elapsed_precise} ETA {eta_precise}",
+            ) {
+                bar.set_style(style);
+            }
+            bar
+        });
+        Self {
+            bar,
+            quiet,
+            last_quarter: AtomicUsize::new(0),
+            start: Instant::now(),
+        }
+    }
+
+    /// A tile is done: `done` of `total`.
+    fn tile(&self, _: &Tile, done: usize, total: usize) {
+        if let Some(b) = &self.bar {
+            b.set_length(total as u64);
+            b.set_position(done as u64);
+        } else if !self.quiet {
+            let quarter = done * 4 / total.max(1);
+            if quarter > self.last_quarter.fetch_max(quarter, Ordering::Relaxed) {
+                eprintln!(
+                    "srt: {}% rendered ({:.1} s)",
+                    quarter * 25,
+                    self.start.elapsed().as_secs_f64()
+                );
+            }
+        }
+    }
+
+    /// The render is over: the bar goes.
+    fn finish(self) {
+        if let Some(b) = self.bar {
+            b.finish_and_clear();
+        }
+    }
 }
 
 /// Step 3: renders with a progress bar on a terminal, plain lines otherwise, nothing when
@@ -546,40 +1004,13 @@ fn render(
     window: Option<&mut Window>,
     quiet: bool,
 ) -> Result<RenderOutput, Failure> {
-    let terminal = std::io::stderr().is_terminal();
-    let bar = (!quiet && terminal).then(|| {
-        let bar = ProgressBar::new(1);
-        if let Ok(style) = ProgressStyle::with_template(
-            "{bar:40} {percent:>3}% {elapsed_precise} ETA {eta_precise}",
-        ) {
-            bar.set_style(style);
-        }
-        bar
-    });
-    let last_quarter = AtomicUsize::new(0);
-    let start = Instant::now();
-    let on_tile = |_: &Tile, done: usize, total: usize| {
-        if let Some(b) = &bar {
-            b.set_length(total as u64);
-            b.set_position(done as u64);
-        } else if !quiet {
-            let quarter = done * 4 / total;
-            if quarter > last_quarter.fetch_max(quarter, Ordering::Relaxed) {
-                eprintln!(
-                    "srt: {}% rendered ({:.1} s)",
-                    quarter * 25,
-                    start.elapsed().as_secs_f64()
-                );
-            }
-        }
-    };
+    let progress = Progress::new(quiet);
+    let on_tile = |t: &Tile, done: usize, total: usize| progress.tile(t, done, total);
     let out = match window {
         Some(w) => srt_window::render_into_with(w, ctx, &on_tile),
         None => ctx.render_with(&on_tile),
     };
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
+    progress.finish();
     out.map_err(|e| match e {
         srt_api::ApiError::OutOfMemory => {
             let (w, h) = ctx.size();
@@ -662,8 +1093,8 @@ mod tests {
         let out = dir.join("ball.pfm");
         let p = plan(&["render", &scene, "-o", out.to_str().unwrap()]).unwrap();
         assert_eq!(
-            (p.out.as_path(), p.format),
-            (out.as_path(), ImageFormat::Pfm)
+            (p.out.as_path(), p.target),
+            (out.as_path(), Target::Image(ImageFormat::Pfm))
         );
         assert_eq!(p.scene.as_ref().map(|f| f.text.as_str()), Some(SCENE));
         // The demo has no scene file.
@@ -682,7 +1113,7 @@ mod tests {
         let out = out.to_str().unwrap();
         let mut ctx = Context::default();
         let p = plan(&["render", &scene, "-o", out, "--size", "20x10", "--ss", "3"]).unwrap();
-        build_scene(&mut ctx, &p).unwrap();
+        build_scene(&mut ctx, &p, None).unwrap();
         assert_eq!(
             ctx.size(),
             (20, 10),
@@ -695,7 +1126,7 @@ mod tests {
         );
         // --light is an OBJ option: the command line's fault.
         let p = plan(&["render", &scene, "-o", out, "--light", "1,2,3"]).unwrap();
-        let err = build_scene(&mut Context::default(), &p).unwrap_err();
+        let err = build_scene(&mut Context::default(), &p, None).unwrap_err();
         assert_eq!(err.code, EXIT_USAGE);
         assert!(
             err.message.contains("--light and --smooth are for OBJ"),
@@ -704,7 +1135,7 @@ mod tests {
         // A file that is no scene: the file's fault.
         let junk = scene_file(&dir, "junk.txt", "hello\n");
         let p = plan(&["render", &junk, "-o", out]).unwrap();
-        let err = build_scene(&mut Context::default(), &p).unwrap_err();
+        let err = build_scene(&mut Context::default(), &p, None).unwrap_err();
         assert_eq!(err.code, EXIT_SCENE);
         assert!(err.message.contains("not a scene file"), "{err:?}");
         std::fs::remove_dir_all(&dir).unwrap();
@@ -720,10 +1151,10 @@ mod tests {
             let p = plan(&[&args[..], &["--size", "16x12", "--aov", "depth", "--quiet"]].concat())
                 .unwrap();
             let mut ctx = Context::default();
-            build_scene(&mut ctx, &p).unwrap();
+            build_scene(&mut ctx, &p, None).unwrap();
             let rendered = render(&mut ctx, None, true).unwrap();
             assert_eq!((rendered.image.width(), rendered.image.height()), (16, 12));
-            write(rendered.image, ctx.render_settings().aov, &p).unwrap();
+            write(rendered.image, ctx.render_settings().aov, &p, &out).unwrap();
         }
         // PFM: one channel (Pf) of raw eye-space depth.
         let pfm = std::fs::read(dir.join("depth.pfm")).unwrap();

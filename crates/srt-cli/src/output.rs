@@ -4,12 +4,21 @@
 use srt_core::image::{ImageFormat, KNOWN_EXTENSIONS};
 use std::path::{Path, PathBuf};
 
+/// What an output file is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Target {
+    /// An image in this format.
+    Image(ImageFormat),
+    /// A partial image (`.srtpart`, see [`crate::part`]) for `srt merge`.
+    Part,
+}
+
+/// The extension of partial images.
+pub const PART_EXTENSION: &str = "srtpart";
+
 /// The output path: `-o` as given, else the scene's name with `.png` in the current directory
-/// (as POV-Ray and Tachyon do), else `srt.png` for the demo; with its format.
-pub fn decide(
-    explicit: Option<&Path>,
-    scene: Option<&Path>,
-) -> Result<(PathBuf, ImageFormat), String> {
+/// (as POV-Ray and Tachyon do), else `srt.png` for the demo; with what it is.
+pub fn decide(explicit: Option<&Path>, scene: Option<&Path>) -> Result<(PathBuf, Target), String> {
     let path = match (explicit, scene) {
         (Some(p), _) => p.to_path_buf(),
         (None, Some(scene)) => {
@@ -25,13 +34,20 @@ pub fn decide(
             path.join("out.png").display()
         ));
     }
-    let format = ImageFormat::from_path(&path).ok_or_else(|| {
-        let what = match path.extension() {
-            Some(e) => format!("has an unknown extension '.{}'", e.to_string_lossy()),
-            None => "has no extension".to_string(),
-        };
-        format!("output {} {what}: use {KNOWN_EXTENSIONS}", path.display())
-    })?;
+    let target = if path.extension().is_some_and(|e| e == PART_EXTENSION) {
+        Target::Part
+    } else {
+        Target::Image(ImageFormat::from_path(&path).ok_or_else(|| {
+            let what = match path.extension() {
+                Some(e) => format!("has an unknown extension '.{}'", e.to_string_lossy()),
+                None => "has no extension".to_string(),
+            };
+            format!(
+                "output {} {what}: use {KNOWN_EXTENSIONS} (or .{PART_EXTENSION}, a part for srt merge)",
+                path.display()
+            )
+        })?)
+    };
     let dir = match path.parent() {
         Some(d) if !d.as_os_str().is_empty() => d,
         _ => Path::new("."),
@@ -48,7 +64,7 @@ pub fn decide(
             dir.display()
         ));
     }
-    Ok((path, format))
+    Ok((path, target))
 }
 
 /// The files a render reads: the scene, and for OBJ its `mtllib` files and the texture maps
@@ -107,7 +123,12 @@ mod tests {
     #[test]
     fn the_default_goes_to_the_current_directory() {
         let (p, f) = decide(None, Some(Path::new("scenes/balls.nff"))).unwrap();
-        assert_eq!((p, f), (PathBuf::from("balls.png"), ImageFormat::Png));
+        assert_eq!(
+            (p, f),
+            (PathBuf::from("balls.png"), Target::Image(ImageFormat::Png))
+        );
+        let (_, f) = decide(Some(Path::new("a.srtpart")), None).unwrap();
+        assert_eq!(f, Target::Part);
         let (p, _) = decide(None, None).unwrap();
         assert_eq!(p, PathBuf::from("srt.png"));
     }

@@ -10,7 +10,8 @@
 //!   `--texture-budget` in all (128) are skipped with a warning naming the file, and the flat
 //!   colour is used.
 //! - SIGINT and SIGTERM remove the temporary file of an image being written, then `srt` exits
-//!   with 128 + the signal's number; the output file is left as it was.
+//!   with 128 + the signal's number; the output file is left as it was, and a
+//!   `--checkpoint` keeps the tiles finished so far.
 
 use clap::Args;
 use srt_io::FilePolicy;
@@ -76,8 +77,18 @@ pub fn output_written() {
     OUTPUT_WRITTEN.store(true, std::sync::atomic::Ordering::SeqCst);
 }
 
-/// On SIGINT or SIGTERM: remove the temporary file of an image being written, say so, and
-/// exit with 128 + the signal. Without the handler the process would die leaving it behind.
+/// The checkpoint of the render going on, named when a signal stops it.
+static CHECKPOINT: std::sync::Mutex<Option<std::path::PathBuf>> = std::sync::Mutex::new(None);
+
+/// Records that finished tiles are kept in the checkpoint `path`, so that a signal says how
+/// to continue.
+pub fn keep_on_signals(path: &Path) {
+    *CHECKPOINT.lock().unwrap_or_else(|e| e.into_inner()) = Some(path.to_path_buf());
+}
+
+/// On SIGINT or SIGTERM: remove the temporary file of an image being written, say so (and
+/// where a checkpoint keeps the finished tiles), and exit with 128 + the signal. Without the
+/// handler the process would die leaving the temporary file behind.
 pub fn remove_temporary_files_on_signals() {
     use signal_hook::consts::{SIGINT, SIGTERM};
     let Ok(mut signals) = signal_hook::iterator::Signals::new([SIGINT, SIGTERM]) else {
@@ -90,6 +101,16 @@ pub fn remove_temporary_files_on_signals() {
                 eprintln!("srt: stopped by signal {signal}; the output was already written");
             } else {
                 eprintln!("srt: stopped by signal {signal}; no output was written");
+                if let Some(cp) = CHECKPOINT
+                    .lock()
+                    .unwrap_or_else(|e| e.into_inner())
+                    .as_ref()
+                {
+                    eprintln!(
+                        "srt: the finished tiles are kept in {}: run the same command again to continue",
+                        cp.display()
+                    );
+                }
             }
             std::process::exit(128 + signal);
         }

@@ -21,6 +21,18 @@ pub struct ViewOverrides {
     pub target: Option<Vec3>,
     /// `--fov` (vertical, degrees).
     pub fov: Option<Real>,
+    /// The turntable angle of this frame (`--frames`, `--orbit`), in degrees: the eye turned
+    /// about the axis through the target along the up vector.
+    pub orbit: Option<Real>,
+}
+
+/// `eye` turned by `degrees` about the axis through `center` along `up` (Rodrigues'
+/// rotation; counter-clockwise seen from the tip of `up`).
+pub fn orbit(eye: Vec3, center: Vec3, up: Vec3, degrees: Real) -> Vec3 {
+    let k = up.normalize_or_zero();
+    let v = eye - center;
+    let (sin, cos) = degrees.to_radians().sin_cos();
+    center + v * cos + k.cross(v) * sin + k * k.dot(v) * (1.0 - cos)
 }
 
 /// The sink: forwards to the context, with the overrides applied.
@@ -90,7 +102,12 @@ impl SceneSink for Overriding<'_> {
                 return Err(ApiError::InvalidValue);
             }
         }
-        self.ctx.look_at(eye, center, usable_up(center - eye, up))
+        let up = usable_up(center - eye, up);
+        let eye = match self.view.orbit {
+            Some(degrees) => orbit(eye, center, up, degrees),
+            None => eye,
+        };
+        self.ctx.look_at(eye, center, up)
     }
     fn clear_color(&mut self, c: Rgba) -> ApiResult {
         self.ctx.clear_color(c)
@@ -173,6 +190,7 @@ mod tests {
             eye: Some(Vec3::new(0.0, 10.0, 0.0)),
             target: None,
             fov: Some(30.0),
+            orbit: None,
         };
         let mut sink = Overriding::new(&mut ctx, view);
         sink.set_size(64, 64).unwrap();
@@ -200,5 +218,19 @@ mod tests {
         );
         assert!(sink.look_at(Vec3::Z, Vec3::ZERO, Vec3::Y).is_err());
         assert!(sink.problem.unwrap().contains("same point"));
+    }
+
+    #[test]
+    fn the_orbit_turns_the_eye_about_the_up_axis_through_the_target() {
+        let (eye, center) = (Vec3::new(3.0, 2.0, 5.0), Vec3::new(1.0, 2.0, 1.0));
+        let close = |a: Vec3, b: Vec3| (a - b).length() < 1e-5;
+        // A quarter turn about +y, counter-clockwise from above: +z goes to +x.
+        let q = orbit(eye, center, Vec3::Y, 90.0);
+        assert!(close(q, center + Vec3::new(4.0, 0.0, -2.0)), "{q}");
+        assert!(close(orbit(eye, center, Vec3::Y, 360.0), eye));
+        // The height along up and the distance to the target stay.
+        let t = orbit(eye, center, Vec3::new(0.0, 2.0, 0.0), 37.0);
+        assert!((t.y - eye.y).abs() < 1e-5);
+        assert!(((t - center).length() - (eye - center).length()).abs() < 1e-4);
     }
 }

@@ -184,7 +184,7 @@ fn merge_names_missing_repeated_overlapping_and_foreign_parts() {
     let r1 = part("r1.srtpart", &["--region", "0,0,64,30"]);
     let r2 = part("r2.srtpart", &["--region", "0,29,64,48"]);
     fails(&[r1.clone(), r2], "both hold pixel 0,29");
-    fails(&[r1.clone()], "the first at 0,30");
+    fails(std::slice::from_ref(&r1), "the first at 0,30");
     std::fs::write(dir.join("junk.srtpart"), b"hello\n").unwrap();
     fails(&[dir.join("junk.srtpart")], "not an SRT part file");
     // A part must be named as one, and srt merge writes images only.

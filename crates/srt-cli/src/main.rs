@@ -393,12 +393,12 @@ impl Plan {
             }
             Some(file) => {
                 h.field(file.text.as_bytes());
+                // The contents only: tasks may name the same files by other paths.
                 for input in output::inputs(&file.path, &file.text, &file.policy)
                     .iter()
                     .skip(1)
                 {
-                    h.field(input.to_string_lossy().as_bytes())
-                        .field(&std::fs::read(input).unwrap_or_default());
+                    h.field(&std::fs::read(input).unwrap_or_default());
                 }
             }
         }
@@ -1174,6 +1174,51 @@ mod tests {
             .collect();
         assert_eq!(reds.len(), 16 * 12);
         assert_eq!((reds[0], reds.iter().max().copied()), (0, Some(255)));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn the_render_hash_follows_the_pixels_not_the_run() {
+        let dir = scratch("hash");
+        let scene = scene_file(&dir, "ball.nff", SCENE);
+        let other = scene_file(
+            &dir,
+            "other.nff",
+            &SCENE.replace("s 0 0 0 1", "s 0 0 0 0.9"),
+        );
+        let hash = |args: &[&str]| {
+            let p = plan(&[&["render", &scene][..], args].concat()).unwrap();
+            p.render_hash(p.opts.frame)
+        };
+        let base = hash(&["-o", "a.srtpart"]);
+        // Not the threads, the output, the part, the checkpoint or the reporting.
+        for same in [
+            &["-o", "b.srtpart", "--threads", "3", "--quiet", "--stats"][..],
+            &["--tile", "2/5"],
+            &[
+                "-o",
+                "c.srtpart",
+                "--region",
+                "0,0,4,4",
+                "--checkpoint",
+                "x.ckpt",
+            ],
+        ] {
+            assert_eq!(hash(same), base, "{same:?}");
+        }
+        // Every option that changes pixels or their encoding, the frame and the scene's bytes.
+        for differs in [
+            &["-o", "a.srtpart", "--ss", "2"][..],
+            &["-o", "a.srtpart", "--seed", "2"],
+            &["-o", "a.srtpart", "--srgb"],
+            &["-o", "a.srtpart", "--size", "41x30"],
+            &["-o", "a.srtpart", "--eye", "0,0,6"],
+            &["-o", "a.srtpart", "--frames", "4", "--frame", "1"],
+        ] {
+            assert_ne!(hash(differs), base, "{differs:?}");
+        }
+        let p = plan(&["render", &other, "-o", "a.srtpart"]).unwrap();
+        assert_ne!(p.render_hash(None), base, "another scene");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 

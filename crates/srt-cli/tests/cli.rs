@@ -1,11 +1,10 @@
 //! The `srt` binary end to end: what it writes, what it prints and its exit codes.
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod common;
 
-fn srt() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_srt"))
-}
+use std::path::{Path, PathBuf};
+
+use common::srt;
 
 /// `srt render SCENE -o OUT ARGS…`.
 fn render_to(scene: &Path, out: &Path, args: &[&str]) -> std::process::Output {
@@ -20,12 +19,7 @@ fn render_to(scene: &Path, out: &Path, args: &[&str]) -> std::process::Output {
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("cli")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch("cli", name)
 }
 
 const SCENE: &str = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 40 30\nb 0 0 0.5\nl 3 3 5\nf 1 0 0 0.8 0.2 20 0 1\ns 0 0 0 1\n";

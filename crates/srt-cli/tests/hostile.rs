@@ -3,6 +3,8 @@
 //! image, or exit 2/3/4 with a message naming the file; no file outside the output changes.
 //! The bombs are made here, small on disk.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
@@ -12,12 +14,7 @@ fn srt_path() -> &'static str {
 }
 
 fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("hostile")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch("hostile", name)
 }
 
 /// Address space for the capped runs, in KiB.

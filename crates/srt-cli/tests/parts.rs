@@ -1,21 +1,16 @@
 //! Parts of an image, frames and resumed renders, end to end through the `srt` binary: every
 //! way of cutting a render up gives the bytes of the one-machine render.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output, Stdio};
 use std::time::{Duration, Instant};
 
-fn srt() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_srt"))
-}
+use common::srt;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("parts")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch("parts", name)
 }
 
 /// A scene with what makes pixels differ from their neighbours: a mirror, glass, shadows,
@@ -307,7 +302,7 @@ fn a_killed_render_resumes_from_its_checkpoint_with_the_same_bytes() {
     let err = String::from_utf8_lossy(&stopped.stderr);
     assert_eq!(stopped.status.code(), Some(130), "{err}");
     assert!(err.contains("finished tiles are kept in"), "{err}");
-    let done = srt_output(command(&[]));
+    let done = command(&[]).output().unwrap();
     let err = String::from_utf8_lossy(&done.stderr);
     assert!(done.status.success(), "{err}");
     assert!(err.contains("resuming from"), "{err}");
@@ -323,8 +318,4 @@ fn a_killed_render_resumes_from_its_checkpoint_with_the_same_bytes() {
     let o = other.output().unwrap();
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("another render"));
-}
-
-fn srt_output(mut c: Command) -> Output {
-    c.output().unwrap()
 }

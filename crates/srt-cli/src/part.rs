@@ -30,7 +30,7 @@
 //! not the thread count or the output name. Parts with the same hash come from the same
 //! render.
 
-use srt_core::render::PixelBounds;
+use srt_core::render::{PixelBounds, MAX_PIXELS, MAX_SIDE};
 use std::fmt::Write as _;
 use std::io::{self, Read, Write};
 use std::path::Path;
@@ -332,6 +332,10 @@ fn parse_header(lines: &[String]) -> Result<(Header, u64, u64), String> {
         which: which.ok_or_else(|| missing("part"))?,
         rects,
     };
+    let (w, h) = size;
+    if w == 0 || h == 0 || w > MAX_SIDE || h > MAX_SIDE || w as u64 * h as u64 > MAX_PIXELS {
+        return Err(format!("the image size {w}x{h} is not one SRT renders"));
+    }
     if let Some(r) = header.rects.iter().find(|r| !r.fits(size.0, size.1)) {
         return Err(format!(
             "rect {} {} {} {} is outside the {}x{} image",
@@ -343,28 +347,15 @@ fn parse_header(lines: &[String]) -> Result<(Header, u64, u64), String> {
             size.1
         ));
     }
-    if let Some((a, b)) = first_overlap(&header.rects) {
-        return Err(format!("its rectangles {a:?} and {b:?} overlap"));
+    // SRT writes bands from the top down (a region is one band), which makes the check for
+    // overlaps a single pass.
+    if let Some(pair) = header.rects.windows(2).find(|p| p[1].y0() < p[0].y1()) {
+        return Err(format!(
+            "its rectangles {:?} and {:?} are not bands from the top down, as SRT writes them",
+            pair[0], pair[1]
+        ));
     }
     Ok((header, bytes, check))
-}
-
-/// Two rectangles of the list that share pixels, if any.
-pub fn first_overlap(rects: &[PixelBounds]) -> Option<(PixelBounds, PixelBounds)> {
-    let mut sorted = rects.to_vec();
-    sorted.sort_by_key(|r| (r.y0(), r.x0()));
-    // Sweep by rows: a rectangle can only overlap those that start before it ends.
-    for (i, a) in sorted.iter().enumerate() {
-        for b in &sorted[i + 1..] {
-            if b.y0() >= a.y1() {
-                break;
-            }
-            if a.intersection(b).is_some() {
-                return Some((*a, *b));
-            }
-        }
-    }
-    None
 }
 
 /// The rectangles of part `index` of `count` of a `width`×`height` image: horizontal bands
@@ -471,22 +462,30 @@ mod tests {
     }
 
     #[test]
-    fn overlapping_or_outside_rectangles_are_refused() {
-        let a = PixelBounds::new(0, 0, 4, 4).unwrap();
-        let b = PixelBounds::new(3, 3, 6, 5).unwrap();
-        let c = PixelBounds::new(4, 0, 8, 3).unwrap();
-        assert_eq!(first_overlap(&[a, c]), None, "touching is not overlapping");
-        assert_eq!(first_overlap(&[c, b, a]), Some((a, b)));
-        let lines: Vec<String> = header(vec![PixelBounds::new(0, 0, 9, 1).unwrap()])
-            .text(0, 0)
-            .lines()
-            .skip(1)
-            .take_while(|l| *l != "end")
-            .map(String::from)
-            .collect();
-        assert!(parse_header(&lines)
-            .unwrap_err()
-            .contains("outside the 8x6 image"));
+    fn rectangles_out_of_order_or_outside_and_bad_sizes_are_refused() {
+        let parse = |h: Header| {
+            let lines: Vec<String> = h
+                .text(0, 0)
+                .lines()
+                .skip(1)
+                .take_while(|l| *l != "end")
+                .map(String::from)
+                .collect();
+            parse_header(&lines)
+        };
+        let r = |x0, y0, x1, y1| PixelBounds::new(x0, y0, x1, y1).unwrap();
+        assert!(parse(header(vec![r(0, 0, 8, 2), r(0, 2, 8, 3)])).is_ok());
+        let e = parse(header(vec![r(0, 0, 8, 2), r(0, 1, 8, 3)])).unwrap_err();
+        assert!(e.contains("not bands from the top down"), "{e}");
+        let e = parse(header(vec![r(0, 3, 8, 4), r(0, 0, 8, 1)])).unwrap_err();
+        assert!(e.contains("not bands from the top down"), "{e}");
+        let e = parse(header(vec![r(0, 0, 9, 1)])).unwrap_err();
+        assert!(e.contains("outside the 8x6 image"), "{e}");
+        let huge = Header {
+            size: (1 << 16, 1 << 16),
+            ..header(vec![])
+        };
+        assert!(parse(huge).unwrap_err().contains("not one SRT renders"));
     }
 
     #[test]

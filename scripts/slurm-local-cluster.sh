@@ -57,9 +57,11 @@ srt_slurm_install() {
 # `scontrol shutdown` first, then by signal if they linger), then munged.
 srt_slurm_down() {
   local r=$SRT_SLURM_DIR pids p
-  [ -f "$r/slurm.conf" ] || return 0
+  [ -d "$r/run" ] || return 0
   pids=$(cat "$r"/run/slurm*.pid 2>/dev/null || true)
-  SLURM_CONF=$r/slurm.conf timeout 10 scontrol shutdown >/dev/null 2>&1 || true
+  if [ -f "$r/slurm.conf" ]; then
+    SLURM_CONF=$r/slurm.conf timeout 10 scontrol shutdown >/dev/null 2>&1 || true
+  fi
   for p in $pids; do
     timeout 10 tail --pid="$p" -f /dev/null 2>/dev/null || kill "$p" 2>/dev/null || true
   done
@@ -77,12 +79,18 @@ srt_slurm_down() {
 # (whatever was there is stopped and removed), exports SLURM_CONF, and waits until every node
 # is idle (30 s at most).
 srt_slurm_up() {
-  local r=$SRT_SLURM_DIR n=$SRT_SLURM_NODES port=$SRT_SLURM_PORT host i t0
+  local r=$SRT_SLURM_DIR n=$SRT_SLURM_NODES port=$SRT_SLURM_PORT host i t0 p
   srt_slurm_install || return 1
   srt_slurm_down
   host=$(hostname -s)
   rm -rf "$r"
   mkdir -p "$r"/{key,sock,state,spool,log,run}
+  # munged wants every folder above its socket searchable by all.
+  p=$r
+  while [ "$p" != / ] && [ -n "$p" ]; do
+    chmod a+x "$p" 2>/dev/null || true
+    p=$(dirname "$p")
+  done
   chmod 755 "$r" "$r/sock"
   chmod 700 "$r/key" # munged insists on these modes
   mungekey -c -k "$r/key/munge.key" || return 1

@@ -90,6 +90,7 @@ cat "$w/fail.err"
 [ "$rc" = 4 ] || fail "a failed task: srt slurm --wait exited $rc, not 4"
 grep -q "task 4 of job [0-9]*: FAILED" "$w/fail.err" || fail "the failed task 4 is not named"
 grep -q "task-4.log" "$w/fail.err" || fail "the failed task's log is not named"
+if grep -q "merge.log ends" "$w/fail.err"; then fail "the log of an earlier merge is quoted"; fi
 [ ! -e "$w/tasks7.png" ] || fail "an image was merged without part 4"
 rmdir "$parts/part-4-of-7.srtpart"
 "$srt" slurm "$scene" --tasks 7 -o "$w/tasks7.png" --resume --wait "${opts[@]}"

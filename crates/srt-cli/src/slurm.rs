@@ -39,6 +39,7 @@
 //! refused a job, a file could not be written, or (with `--wait`) the merge did not write
 //! OUT.
 
+use crate::part::{self, Part, Which};
 use crate::{Cli, Failure};
 use clap::{ArgAction, Args, Parser};
 use std::ffi::OsString;
@@ -65,6 +66,10 @@ const OWN: &[&str] = &[
     "output",
 ];
 
+/// Why srt slurm takes no `--frames`, and what does the job.
+const FRAMES: &str = "--frames: srt slurm renders one image in tiles; an animation is an array job \
+     of frames: sbatch --array=0-$((N-1)) --wrap 'srt render SCENE --frames N --frame $SLURM_ARRAY_TASK_ID'";
+
 /// Render options a task must not be given (by clap id), and why.
 const REFUSED: &[(&str, &str)] = &[
     ("window", "--window: a Slurm task has no display"),
@@ -78,9 +83,9 @@ const REFUSED: &[(&str, &str)] = &[
         "write_partial",
         "--write-partial: tasks write parts, the merge writes the image",
     ),
-    ("frames", "--frames: srt slurm renders one frame in tiles"),
-    ("frame", "--frame: srt slurm renders one frame in tiles"),
-    ("orbit", "--orbit: srt slurm renders one frame in tiles"),
+    ("frames", FRAMES),
+    ("frame", FRAMES),
+    ("orbit", FRAMES),
 ];
 
 /// The options of `srt slurm`. Every option of `srt render` is accepted too and passed to
@@ -132,7 +137,12 @@ pub fn run(args: SlurmArgs) -> Result<(), Failure> {
         .map_err(|e| Failure::render(format!("cannot find the srt binary's path: {e}")))?;
     let job = plan(&args, &argv, srt)?;
     let spec = if args.resume {
-        Some(job.missing_parts())
+        let mut notes = Vec::new();
+        let todo = job.parts_to_do(&mut notes);
+        for note in notes {
+            eprintln!("srt: {note}: rendering it again");
+        }
+        Some(todo)
     } else {
         None
     };
@@ -321,6 +331,26 @@ struct Job {
     sbatch: Vec<String>,
     /// The jobs' names: `srt-NAME` and `srt-merge-NAME`, NAME being OUT's stem.
     name: String,
+    /// The render hash the parts carry (see [`part`]).
+    hash: u64,
+}
+
+/// `srt render SCENE WORDS… EXTRA…` parsed as the command line.
+fn render_cli<const N: usize>(
+    scene: &Path,
+    words: &[String],
+    extra: [OsString; N],
+) -> Result<Cli, Failure> {
+    let args = [OsString::from("srt"), "render".into(), scene.into()]
+        .into_iter()
+        .chain(words.iter().map(OsString::from))
+        .chain(extra);
+    Cli::try_parse_from(args).map_err(|e| {
+        Failure::usage(format!(
+            "the render options are not srt render's: {}",
+            e.render()
+        ))
+    })
 }
 
 /// Decides the job: splits the command line (`words`, what follows `slurm`) into srt slurm's
@@ -340,18 +370,33 @@ fn plan(args: &SlurmArgs, words: &[String], srt: PathBuf) -> Result<Job, Failure
     cmd.build();
     let written = split_words(&cmd, words).map_err(Failure::usage)?;
     let render = render_words(&written).map_err(Failure::usage)?;
-    // The render options as `srt render` takes them, with the output and the scene checked.
-    let as_render = [OsString::from("srt"), "render".into(), scene.clone().into()]
-        .into_iter()
-        .chain(render.iter().map(OsString::from))
-        .chain(["-o".into(), out.clone().into()]);
-    let cli = Cli::try_parse_from(as_render).map_err(|e| {
+    // As the image `srt render` would write: the output's format, the scene's inputs.
+    crate::parse_options(render_cli(
+        &scene,
+        &render,
+        ["-o".into(), out.clone().into()],
+    )?)?;
+    // As task 0 runs it: the options of a part, the scene built (its errors, its size, which
+    // the parts divide), and the render hash every part will carry.
+    let probe = out.with_file_name("srt-slurm-check.srtpart");
+    let tile = format!("0/{}", args.tasks);
+    let task = render_cli(
+        &scene,
+        &render,
+        ["--tile".into(), tile.into(), "-o".into(), probe.into()],
+    )?;
+    let task = crate::parse_options(task)?;
+    let mut ctx = srt_api::Context::default();
+    crate::build_scene(&mut ctx, &task, None)?;
+    let (width, height) = ctx.size();
+    drop(ctx);
+    part::tile_rects(width, height, 0, args.tasks).map_err(|_| {
         Failure::usage(format!(
-            "the render options are not srt render's: {}",
-            e.render()
+            "--tasks {}: more parts than the {width}x{height} image has rows",
+            args.tasks
         ))
     })?;
-    crate::parse_options(cli)?;
+    let hash = task.render_hash(None);
     let parts = match &args.parts {
         Some(p) => absolute(p)?,
         None => {
@@ -386,6 +431,7 @@ fn plan(args: &SlurmArgs, words: &[String], srt: PathBuf) -> Result<Job, Failure
         render,
         sbatch,
         name,
+        hash,
     };
     job.check_words()?;
     Ok(job)
@@ -423,11 +469,46 @@ impl Job {
         self.parts.join("merge.log")
     }
 
-    /// The parts whose file is missing (a part file that exists is complete: srt render
-    /// writes it under a temporary name and renames it).
-    fn missing_parts(&self) -> Vec<u32> {
+    /// Whether part `i` is done: its file holds part `i` of N of this render (a part file that
+    /// exists is complete, as srt render writes it under a temporary name and renames it).
+    /// `Err` says why not, for a file that is there.
+    fn part_done(&self, i: u32) -> Result<bool, String> {
+        let path = self.part(i);
+        if !path.exists() {
+            return Ok(false);
+        }
+        let part = Part::read(&path)?;
+        let which = Which::Tile {
+            index: i,
+            count: self.tasks,
+        };
+        if part.header.render != self.hash {
+            return Err(format!(
+                "{} is of another render (other options or scene files)",
+                path.display()
+            ));
+        }
+        if part.header.which != which {
+            return Err(format!(
+                "{} is not part {i} of {}",
+                path.display(),
+                self.tasks
+            ));
+        }
+        Ok(true)
+    }
+
+    /// The parts to render (again): those whose file is missing, and those whose file is no
+    /// part of this render (each named in `notes`).
+    fn parts_to_do(&self, notes: &mut Vec<String>) -> Vec<u32> {
         (0..self.tasks)
-            .filter(|&i| !self.part(i).is_file())
+            .filter(|&i| match self.part_done(i) {
+                Ok(done) => !done,
+                Err(why) => {
+                    notes.push(why);
+                    true
+                }
+            })
             .collect()
     }
 
@@ -585,7 +666,8 @@ struct Submitted {
     merge: String,
 }
 
-/// Writes the job scripts, removes the parts of an earlier submission (unless resuming),
+/// Writes the job scripts, removes the parts of an earlier submission (unless resuming) and
+/// the log of an earlier merge,
 /// submits the render job of `resume` (`None`: all parts) and the merge job after it, records
 /// and prints their ids.
 fn submit(job: &Job, resume: Option<&[u32]>) -> Result<Submitted, Failure> {
@@ -636,6 +718,11 @@ fn submit(job: &Job, resume: Option<&[u32]>) -> Result<Submitted, Failure> {
         Some((id, ids))
     };
     let after = render.as_ref().map(|(id, _)| id.as_str());
+    // The log of an earlier merge would tell of that one, should this one never run.
+    match std::fs::remove_file(job.merge_log()) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(io(&job.merge_log(), e)),
+        _ => {}
+    }
     let merge = sbatch(&job.merge_sbatch(after)).map_err(|f| match after {
         Some(id) => Failure {
             message: format!(
@@ -777,18 +864,6 @@ fn wait(job: &Job, submitted: &Submitted, before: Option<SystemTime>) -> Result<
             }
         }
     }
-    let missing = job.missing_parts();
-    if !missing.is_empty() {
-        let list: Vec<String> = missing.iter().map(u32::to_string).collect();
-        problems.push(format!(
-            "part{} {} missing in {} (logs {}); srt slurm --resume with the same options reruns {}",
-            if missing.len() == 1 { "" } else { "s" },
-            list.join(", "),
-            job.parts.display(),
-            job.log_pattern(),
-            if missing.len() == 1 { "it" } else { "them" }
-        ));
-    }
     let merge_state = job_states(&submitted.merge)
         .into_iter()
         .next()
@@ -806,6 +881,19 @@ fn wait(job: &Job, submitted: &Submitted, before: Option<SystemTime>) -> Result<
             start.elapsed().as_secs_f64()
         );
         return Ok(());
+    }
+    let todo = job.parts_to_do(&mut problems);
+    if !todo.is_empty() {
+        let list: Vec<String> = todo.iter().map(u32::to_string).collect();
+        problems.push(format!(
+            "part{} {} of {} not done in {} (logs {}); srt slurm --resume with the same options reruns {}",
+            if todo.len() == 1 { "" } else { "s" },
+            list.join(", "),
+            job.tasks,
+            job.parts.display(),
+            job.log_pattern(),
+            if todo.len() == 1 { "it" } else { "them" }
+        ));
     }
     let how = match merge_state {
         Some((state, code)) if state == "CANCELLED" && !problems.is_empty() => {
@@ -996,7 +1084,7 @@ mod tests {
     /// The job of `srt slurm ARGS…`, with `/opt/srt/bin/srt` as the binary.
     fn job(args: &[String]) -> Result<Job, Failure> {
         let strs: Vec<&str> = args.iter().map(String::as_str).collect();
-        let parsed = parse(&[&["slurm"][..], &strs].concat()).map_err(|e| Failure::usage(e))?;
+        let parsed = parse(&[&["slurm"][..], &strs].concat()).map_err(Failure::usage)?;
         plan(&parsed, args, PathBuf::from("/opt/srt/bin/srt"))
     }
 
@@ -1116,9 +1204,41 @@ mod tests {
         ))
         .unwrap_err();
         assert!(err.message.contains("--srgb applies to .png"), "{err:?}");
-        // An option a task cannot take.
+        // Options a task cannot take.
         let err = fails(&["--window"]);
         assert!(err.message.contains("no display"), "{err:?}");
+        let err = fails(&["--tile", "0/2"]);
+        assert!(err.message.contains("gives each task its tile"), "{err:?}");
+        let err = fails(&["--frames", "3"]);
+        assert!(
+            err.message.contains("--frame $SLURM_ARRAY_TASK_ID"),
+            "{err:?}"
+        );
+        // More parts than the image has rows, found by building the scene as a task would.
+        let err = job(&words(
+            &dir,
+            &["{dir}/ball.nff", "--tasks", "31", "-o", "{dir}/o.png"],
+        ))
+        .unwrap_err();
+        assert_eq!(err.code, crate::EXIT_USAGE);
+        assert!(
+            err.message
+                .contains("more parts than the 40x30 image has rows"),
+            "{err:?}"
+        );
+        assert!(job(&words(
+            &dir,
+            &["{dir}/ball.nff", "--tasks", "30", "-o", "{dir}/o.png"]
+        ))
+        .is_ok());
+        // A scene that does not parse fails here, as the scene's fault.
+        std::fs::write(dir.join("bad.nff"), "v\nfrom 0 0 x\n").unwrap();
+        let err = job(&words(
+            &dir,
+            &["{dir}/bad.nff", "--tasks", "2", "-o", "{dir}/o.png"],
+        ))
+        .unwrap_err();
+        assert_eq!(err.code, crate::EXIT_SCENE, "{err:?}");
         // No -o, no tasks, a missing scene (exit 3, the scene's fault).
         let err = job(&words(&dir, &["{dir}/ball.nff", "--tasks", "2"])).unwrap_err();
         assert!(err.message.contains("needs -o OUT"), "{err:?}");
@@ -1297,29 +1417,57 @@ mod tests {
     }
 
     #[test]
-    fn resume_submits_the_missing_parts_only() {
+    fn resume_submits_the_parts_missing_or_not_of_this_render() {
         let dir = scratch("resume");
         let args = words(
             &dir,
-            &["{dir}/ball.nff", "--tasks", "7", "-o", "{dir}/out.png"],
+            &[
+                "{dir}/ball.nff",
+                "--tasks",
+                "7",
+                "-o",
+                "{dir}/out.png",
+                "--size",
+                "16x14",
+            ],
         );
         let job = job(&args).unwrap();
         std::fs::create_dir_all(&job.parts).unwrap();
-        for i in [0, 2, 3, 5] {
-            std::fs::write(job.part(i), "part").unwrap();
+        // Parts as the tasks write them (part 5 of another size: another render).
+        let render_part = |i: u32, size: &str| {
+            let (scene, part) = (job.scene.to_str().unwrap(), job.part(i));
+            let tile = format!("{i}/7");
+            let a = [
+                "srt", "render", scene, "--size", size, "--quiet", "--tile", &tile, "-o",
+            ];
+            let a = a.iter().map(OsString::from).chain([part.into_os_string()]);
+            crate::run(Cli::try_parse_from(a).unwrap()).unwrap();
+        };
+        for i in [0, 2, 3] {
+            render_part(i, "16x14");
         }
-        // A folder in a part's place is no part.
+        render_part(5, "16x15");
+        // Junk in part 1's place, a folder in part 6's, nothing in part 4's.
+        std::fs::write(job.part(1), "junk").unwrap();
         std::fs::create_dir_all(job.part(6)).unwrap();
-        assert_eq!(job.missing_parts(), [1, 4, 6]);
+        let mut notes = Vec::new();
+        assert_eq!(job.parts_to_do(&mut notes), [1, 4, 5, 6]);
+        assert_eq!(notes.len(), 3, "{notes:?}");
+        assert!(
+            notes[1].contains("part-5-of-7.srtpart is of another render"),
+            "{notes:?}"
+        );
+        assert_eq!(job.part_done(0), Ok(true));
+        assert_eq!(job.part_done(4), Ok(false));
         // The lines of the printed script that submit.
         let submits = |script: &str| -> Vec<String> {
             let lines = script.lines().filter(|l| l.contains("sbatch --parsable"));
             lines.map(str::to_string).collect()
         };
-        let script = job.submit_script(Some(&job.missing_parts()));
+        let script = job.submit_script(Some(&job.parts_to_do(&mut notes)));
         let lines = submits(&script);
         assert_eq!(lines.len(), 2, "{script}");
-        assert!(lines[0].contains(" --array=1,4,6 "), "{script}");
+        assert!(lines[0].contains(" --array=1,4-6 "), "{script}");
         assert!(
             lines[1].contains(" --dependency=afterok:\"$render\" "),
             "{script}"

@@ -145,7 +145,20 @@ fn a_resume_with_every_part_there_submits_the_merge_alone() {
     stand_in(&dir, "squeue", "exit 0");
     std::fs::create_dir_all(dir.join("out.parts")).unwrap();
     for i in 0..3 {
-        std::fs::write(dir.join(format!("out.parts/part-{i}-of-3.srtpart")), "p").unwrap();
+        let rendered = Command::new(env!("CARGO_BIN_EXE_srt"))
+            .current_dir(&dir)
+            .args([
+                "render",
+                "ball.nff",
+                "--quiet",
+                "--tile",
+                &format!("{i}/3"),
+                "-o",
+            ])
+            .arg(format!("out.parts/part-{i}-of-3.srtpart"))
+            .status()
+            .unwrap();
+        assert!(rendered.success());
     }
     let out = srt_slurm(&dir, &["--resume"], true);
     assert!(out.status.success(), "{out:?}");

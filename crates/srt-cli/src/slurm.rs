@@ -12,13 +12,16 @@
 //!
 //! - **Render options** are every option of `srt render` (`--size`, `--ss`, `--jitter`,
 //!   `--seed`, `--srgb`, `--eye`, …), anywhere on the command line; they are passed to every
-//!   task as written. Before anything is submitted they are parsed as
-//!   `srt render SCENE [render options] -o OUT` would parse them and the scene file is read,
-//!   so a bad option fails here (exit 2, or 3 for the scene file), not in N tasks.
+//!   task as written. Before anything is submitted they are checked as
+//!   `srt render SCENE [render options] -o OUT` checks them, and as task 0 runs them (with
+//!   `--tile 0/N`, the scene built: its errors, and its size, which must have N rows), so a
+//!   bad option or scene fails here (exit 2, or 3 for the scene file), not in N tasks.
 //! - **Files**, all under absolute paths since tasks run on other machines (the scene, OUT,
 //!   the parts folder and the `srt` binary must be on a file system the nodes share): the
 //!   parts folder (`--parts`, default `OUT`'s name with `.parts` beside it: `out.parts/` for
-//!   `out.png`) holds `part-I-of-N.srtpart`, the job scripts `render.sbatch` and
+//!   `out.png`) holds `part-I-of-N.srtpart`, each task's `part-I-of-N.checkpoint` while it
+//!   renders (srt render's `--checkpoint`: a task killed by its time limit or preempted goes
+//!   on from its finished tiles when run again), the job scripts `render.sbatch` and
 //!   `merge.sbatch`, the logs `task-I.log` and `merge.log`, and `jobs` (the ids of the last
 //!   submission).
 //! - **Submitting** runs `sbatch --parsable` twice and prints the two job ids. `--partition`,
@@ -29,10 +32,12 @@
 //!   failed tasks by array index (their state and exit code from `sacct`, or `scontrol` where
 //!   accounting is off) with the log to read, the parts missing, and whether the merge
 //!   wrote OUT (exit 0) or not (exit 4, with the end of `merge.log`).
-//! - **`--resume`** resubmits only the tasks whose part file is missing (`--array=1,4,6-9`)
-//!   and a merge after them, or only the merge when every part is there. A submission
-//!   without `--resume` first removes the parts of an earlier one with the same N. Neither
-//!   submits while a job of the last submission is still queued.
+//! - **`--resume`** resubmits only the tasks whose part is missing or not of this render (its
+//!   render hash differs: other options or scene files), e.g. `--array=1,4,6-9`, and a merge
+//!   after them, or only the merge when every part is there; checkpoints of another render
+//!   are removed first (the tasks would refuse them). A submission without `--resume` first
+//!   removes the parts and checkpoints of an earlier one with the same N. Neither submits
+//!   while a job of the last submission is still queued.
 //!
 //! Exit codes: 0 submitted (with `--wait`: OUT written); 2 usage (a bad option, no `sbatch`,
 //! a job of the last submission still queued); 3 the scene file cannot be read; 4 sbatch
@@ -43,6 +48,7 @@ use crate::part::{self, Part, Which};
 use crate::{Cli, Failure};
 use clap::{ArgAction, Args, Parser};
 use std::ffi::OsString;
+use std::io::Read as _;
 use std::path::{Path, PathBuf};
 use std::process::Command as Process;
 use std::time::{Duration, Instant, SystemTime};
@@ -77,7 +83,7 @@ const REFUSED: &[(&str, &str)] = &[
     ("region", "--region: srt slurm renders the whole image"),
     (
         "checkpoint",
-        "--checkpoint: a task's part is its checkpoint (--resume reruns the missing ones)",
+        "--checkpoint: srt slurm gives each task its own, beside its part",
     ),
     (
         "write_partial",
@@ -126,7 +132,7 @@ pub struct SlurmArgs {
     resume: bool,
     /// The render options (and -o OUT, the merged image).
     #[command(flatten)]
-    render: crate::Output,
+    render: Box<crate::Output>,
 }
 
 /// `srt slurm`: decides the job from the command line, then prints it (`--print`) or
@@ -333,6 +339,8 @@ struct Job {
     name: String,
     /// The render hash the parts carry (see [`part`]).
     hash: u64,
+    /// The image's width and height.
+    size: (u32, u32),
 }
 
 /// `srt render SCENE WORDS… EXTRA…` parsed as the command line.
@@ -432,6 +440,7 @@ fn plan(args: &SlurmArgs, words: &[String], srt: PathBuf) -> Result<Job, Failure
         sbatch,
         name,
         hash,
+        size: (width, height),
     };
     job.check_words()?;
     Ok(job)
@@ -442,6 +451,35 @@ impl Job {
     fn part(&self, i: u32) -> PathBuf {
         self.parts
             .join(format!("part-{i}-of-{}.srtpart", self.tasks))
+    }
+
+    /// Task `i`'s checkpoint (its finished tiles while it renders; removed by the task once
+    /// the part is written).
+    fn checkpoint(&self, i: u32) -> PathBuf {
+        self.parts
+            .join(format!("part-{i}-of-{}.checkpoint", self.tasks))
+    }
+
+    /// The checkpoints among those of parts `ids` that are of another render (or no
+    /// checkpoint): srt render refuses them, so they go before the tasks run again. The
+    /// header compared is the one `crate::checkpoint` writes.
+    fn stale_checkpoints(&self, ids: &[u32]) -> Vec<PathBuf> {
+        let (w, h) = self.size;
+        let header = format!(
+            "SRTCHECKPOINT 1\nrender {:016x}\nsize {w} {h}\nend\n",
+            self.hash
+        );
+        ids.iter()
+            .map(|&i| self.checkpoint(i))
+            .filter(|path| {
+                let Ok(file) = std::fs::File::open(path) else {
+                    return path.exists();
+                };
+                let mut start = Vec::new();
+                let read = file.take(header.len() as u64).read_to_end(&mut start);
+                read.is_err() || start != header.as_bytes()
+            })
+            .collect()
     }
 
     /// The render job's script.
@@ -538,10 +576,13 @@ impl Job {
         format!(
             "#!/bin/sh\n\
              # Written by srt slurm: array task I of the job renders part I of {n} of the scene\n\
-             # (srt render --tile I/{n}); submit it with sbatch --array (see srt slurm --print).\n\
+             # (srt render --tile I/{n}), keeping its finished tiles in part-I-of-{n}.checkpoint so\n\
+             # that a task killed (time limit, preemption) and run again goes on from them.\n\
+             # Submit it with sbatch --array (see srt slurm --print).\n\
              set -eu\n\
              i=${{SLURM_ARRAY_TASK_ID:?run this script as a Slurm array job: sbatch --array=0-{last}}}\n\
-             exec {cmd} --tile \"$i/{n}\" -o {parts}/part-\"$i\"-of-{n}.srtpart\n",
+             exec {cmd} --tile \"$i/{n}\" --checkpoint {parts}/part-\"$i\"-of-{n}.checkpoint \\\n  \
+               -o {parts}/part-\"$i\"-of-{n}.srtpart\n",
             last = n - 1,
             cmd = shell_words(&render),
             parts = quote(&self.parts.to_string_lossy()),
@@ -624,13 +665,24 @@ impl Job {
             ms = self.merge_script(),
         );
         let ids: Vec<u32> = match resume {
-            Some(missing) => missing.to_vec(),
+            Some(missing) => {
+                let stale = self.stale_checkpoints(missing);
+                if !stale.is_empty() {
+                    let stale: Vec<String> = stale
+                        .iter()
+                        .map(|p| p.to_string_lossy().into_owned())
+                        .collect();
+                    s += "# Checkpoints of another render, which the tasks would refuse.\n";
+                    s += &format!("rm -f {}\n", shell_words(&stale));
+                }
+                missing.to_vec()
+            }
             None => {
                 s += &format!(
-                    "# A fresh render: the parts of an earlier one go first.\n\
+                    "# A fresh render: the parts and checkpoints of an earlier one go first.\n\
                      i=0\n\
                      while [ \"$i\" -lt {n} ]; do\n  \
-                       rm -f {parts}/part-\"$i\"-of-{n}.srtpart\n  \
+                       rm -f {parts}/part-\"$i\"-of-{n}.srtpart {parts}/part-\"$i\"-of-{n}.checkpoint\n  \
                        i=$((i + 1))\n\
                      done\n",
                     n = self.tasks
@@ -681,20 +733,25 @@ fn submit(job: &Job, resume: Option<&[u32]>) -> Result<Submitted, Failure> {
     ] {
         std::fs::write(&path, text).map_err(|e| io(&path, e))?;
     }
+    let remove = |path: &Path| match std::fs::remove_file(path) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => Err(Failure::render(format!(
+            "cannot remove the earlier {}: {e}",
+            path.display()
+        ))),
+        _ => Ok(()),
+    };
     let ids: Vec<u32> = match resume {
-        Some(missing) => missing.to_vec(),
+        Some(missing) => {
+            for path in job.stale_checkpoints(missing) {
+                eprintln!("srt: {} is of another render: removed", path.display());
+                remove(&path)?;
+            }
+            missing.to_vec()
+        }
         None => {
             for i in 0..job.tasks {
-                let part = job.part(i);
-                match std::fs::remove_file(&part) {
-                    Err(e) if e.kind() != std::io::ErrorKind::NotFound => {
-                        return Err(Failure::render(format!(
-                            "cannot remove the earlier {}: {e}",
-                            part.display()
-                        )))
-                    }
-                    _ => {}
-                }
+                remove(&job.part(i))?;
+                remove(&job.checkpoint(i))?;
             }
             (0..job.tasks).collect()
         }
@@ -719,10 +776,7 @@ fn submit(job: &Job, resume: Option<&[u32]>) -> Result<Submitted, Failure> {
     };
     let after = render.as_ref().map(|(id, _)| id.as_str());
     // The log of an earlier merge would tell of that one, should this one never run.
-    match std::fs::remove_file(job.merge_log()) {
-        Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(io(&job.merge_log(), e)),
-        _ => {}
-    }
+    remove(&job.merge_log())?;
     let merge = sbatch(&job.merge_sbatch(after)).map_err(|f| match after {
         Some(id) => Failure {
             message: format!(
@@ -1280,13 +1334,17 @@ mod tests {
         let job = job(&args).unwrap();
         let script = job.render_script();
         assert!(script.starts_with("#!/bin/sh\n"), "{script}");
-        let exec = script.lines().last().unwrap();
+        let exec = script.lines().rev().take(2).collect::<Vec<_>>();
+        let parts = format!("'{d}/it'\\''s.parts'");
         assert_eq!(
             exec,
-            format!(
-                "exec /opt/srt/bin/srt render {d}/ball.nff --ss 3 --jitter --tile \"$i/7\" \
-                 -o '{d}/it'\\''s.parts'/part-\"$i\"-of-7.srtpart"
-            )
+            [
+                format!("  -o {parts}/part-\"$i\"-of-7.srtpart"),
+                format!(
+                    "exec /opt/srt/bin/srt render {d}/ball.nff --ss 3 --jitter --tile \"$i/7\" \
+                     --checkpoint {parts}/part-\"$i\"-of-7.checkpoint \\"
+                ),
+            ]
         );
         assert!(script.contains("i=${SLURM_ARRAY_TASK_ID:?"), "{script}");
         let merge = job.merge_script();
@@ -1342,7 +1400,7 @@ mod tests {
         assert_eq!(
             run(&job.render_script(), "2"),
             format!(
-                "[render]\n[{d}/ball.nff]\n[--eye]\n[1,2,3]\n[-q]\n[--tile]\n[2/3]\n[-o]\n[{d}/a b.parts/part-2-of-3.srtpart]\n"
+                "[render]\n[{d}/ball.nff]\n[--eye]\n[1,2,3]\n[-q]\n[--tile]\n[2/3]\n[--checkpoint]\n[{d}/a b.parts/part-2-of-3.checkpoint]\n[-o]\n[{d}/a b.parts/part-2-of-3.srtpart]\n"
             )
         );
         let parts: String = (0..3)
@@ -1459,6 +1517,32 @@ mod tests {
         );
         assert_eq!(job.part_done(0), Ok(true));
         assert_eq!(job.part_done(4), Ok(false));
+        // A checkpoint of this render stays for its task to go on from; one of another
+        // render (part 5's size), or junk, would be refused by the task, so it goes.
+        let checkpoint = |i: u32, size: (u32, u32)| {
+            let c = crate::checkpoint::Checkpoint::open(&job.checkpoint(i), job.hash, size);
+            drop(c.unwrap());
+        };
+        checkpoint(4, (16, 14));
+        checkpoint(5, (16, 15));
+        std::fs::write(job.checkpoint(6), "SRTCHECKPOINT 1\nrender 0").unwrap();
+        assert_eq!(
+            job.stale_checkpoints(&[1, 4, 5, 6]),
+            [job.checkpoint(5), job.checkpoint(6)]
+        );
+        let script = job.submit_script(Some(&[1, 4, 5, 6]));
+        let rm = script
+            .lines()
+            .find(|l| l.starts_with("rm -f"))
+            .unwrap_or_default();
+        assert_eq!(
+            rm,
+            format!(
+                "rm -f {} {}",
+                job.checkpoint(5).display(),
+                job.checkpoint(6).display()
+            )
+        );
         // The lines of the printed script that submit.
         let submits = |script: &str| -> Vec<String> {
             let lines = script.lines().filter(|l| l.contains("sbatch --parsable"));
@@ -1473,7 +1557,9 @@ mod tests {
             "{script}"
         );
         assert!(
-            !script.contains("rm -f"),
+            !script
+                .lines()
+                .any(|l| l.contains("rm -f") && l.contains(".srtpart")),
             "resuming keeps the parts: {script}"
         );
         // Every part there: the merge alone, at once.

@@ -79,7 +79,11 @@ srt_slurm_down() {
 # (whatever was there is stopped and removed), exports SLURM_CONF, and waits until every node
 # is idle (30 s at most).
 srt_slurm_up() {
-  local r=$SRT_SLURM_DIR n=$SRT_SLURM_NODES port=$SRT_SLURM_PORT host i t0 p
+  local r=$SRT_SLURM_DIR n=$SRT_SLURM_NODES port=$SRT_SLURM_PORT host i t0 p why
+  if ! why=$(srt_slurm_available); then
+    echo "cannot start the local Slurm cluster: $why" >&2
+    return 1
+  fi
   srt_slurm_install || return 1
   srt_slurm_down
   host=$(hostname -s)

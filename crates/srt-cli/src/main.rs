@@ -362,13 +362,15 @@ impl Plan {
             && self.target != Target::Part
     }
 
-    /// The rectangles this render makes of a `width`×`height` image.
+    /// The rectangles this render makes of a `width`×`height` image (never none).
     fn rects(&self, width: u32, height: u32) -> Result<Vec<PixelBounds>, Failure> {
         if let Some((i, n)) = self.opts.tile {
             return part::tile_rects(width, height, i, n).map_err(Failure::usage);
         }
         let Some([x0, y0, x1, y1]) = self.opts.region else {
-            return Ok(PixelBounds::new(0, 0, width, height).into_iter().collect());
+            return PixelBounds::new(0, 0, width, height)
+                .map(|whole| vec![whole])
+                .ok_or_else(|| Failure::render(format!("the image {width}x{height} is empty")));
         };
         PixelBounds::new(x0, y0, x1, y1)
             .filter(|r| r.fits(width, height))
@@ -533,8 +535,12 @@ fn render_tiled(
         None => None,
     };
     let partial_failed = std::sync::atomic::AtomicBool::new(false);
-    let write_partial = |canvas: &tiled::Canvas| {
-        if let Err(f) = write(canvas.first_image(), settings.aov, plan, out) {
+    let write_partial = |image: Option<Image>| {
+        let written = match image {
+            Some(image) => write(image, settings.aov, plan, out),
+            None => Err(Failure::render("out of memory for the partial image")),
+        };
+        if let Err(f) = written {
             if !partial_failed.swap(true, Ordering::Relaxed) {
                 eprintln!("srt: --write-partial: {}", f.message);
             }
@@ -559,7 +565,10 @@ fn render_tiled(
             srt_window::render_showing(win, &on_tile, |observer| {
                 let r = run(observer).map_err(srt_api::ApiError::from)?;
                 let out = RenderOutput {
-                    image: r.canvas.first_image(),
+                    image: r
+                        .canvas
+                        .first_image()
+                        .ok_or(srt_api::ApiError::OutOfMemory)?,
                     rays: r.rays,
                     elapsed: start.elapsed(),
                 };
@@ -577,7 +586,13 @@ fn render_tiled(
     }
     let rays = rendered.rays;
     match plan.target {
-        Target::Image(_) => write(rendered.canvas.first_image(), settings.aov, plan, out)?,
+        Target::Image(_) => {
+            let image = rendered
+                .canvas
+                .first_image()
+                .ok_or_else(|| Failure::render(format!("out of memory for the {w}x{h} image")))?;
+            write(image, settings.aov, plan, out)?
+        }
         Target::Part => {
             let header = part::Header {
                 size: (w, h),

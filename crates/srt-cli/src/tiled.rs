@@ -67,24 +67,26 @@ impl Canvas {
         self.pixels
     }
 
-    /// The first rectangle as an image of its size (the whole canvas when it has one).
-    pub fn first_image(&self) -> Image {
-        let r = self.rects[0];
-        let mut image = Image::new(r.width(), r.height(), [0.0; 4]);
+    /// The first rectangle as an image of its size (the whole canvas when it has one);
+    /// `None` for a canvas of no rectangles or when the image's memory cannot be had.
+    pub fn first_image(&self) -> Option<Image> {
+        let r = self.rects.first()?;
+        let mut image = Image::try_new(r.width(), r.height(), [0.0; 4])?;
         let n = r.area() as usize;
         image.pixels_mut().copy_from_slice(&self.pixels[..n]);
-        image
+        Some(image)
     }
 }
 
-/// Writes the canvas so far (`--write-partial`).
-pub type PartialWriter<'a> = &'a (dyn Fn(&Canvas) + Sync);
+/// Writes the image so far (`--write-partial`): the first rectangle, or `None` when its
+/// memory could not be had.
+pub type PartialWriter<'a> = &'a (dyn Fn(Option<Image>) + Sync);
 
 /// What a tiled render does besides rendering.
 pub struct Extras<'a> {
     /// The checkpoint to take finished tiles from and record new ones in.
     pub checkpoint: Option<&'a Checkpoint>,
-    /// Called with the canvas so far every `interval` (`--write-partial`).
+    /// Called with the image so far every `interval` (`--write-partial`).
     pub partial: Option<(Duration, PartialWriter<'a>)>,
     /// Called as each tile finishes (or is taken from the checkpoint): `(tile, done, total)`.
     pub on_tile: &'a (dyn Fn(&Tile, usize, usize) + Sync),
@@ -158,8 +160,8 @@ pub fn render(
             // One writer at a time; the others go on rendering.
             if let Ok(mut last) = last_partial.try_lock() {
                 if last.elapsed() >= interval {
-                    let snapshot = lock(&canvas).clone();
-                    write(&snapshot);
+                    let snapshot = lock(&canvas).first_image();
+                    write(snapshot);
                     *last = Instant::now();
                 }
             }

@@ -905,19 +905,6 @@ fn wait(job: &Job, submitted: &Submitted, before: Option<SystemTime>) -> Result<
         std::thread::sleep(pause);
         pause = (pause * 5 / 4).min(Duration::from_secs(10));
     }
-    let mut problems = Vec::new();
-    if let Some((id, parts)) = &submitted.render {
-        let mut states = job_states(id);
-        states.sort();
-        for (task, state, code) in &states {
-            if parts.contains(task) && state != "COMPLETED" {
-                problems.push(format!(
-                    "task {task} of job {id}: {state} (exit code {code}); read {}",
-                    job.log(*task).display()
-                ));
-            }
-        }
-    }
     let merge_state = job_states(&submitted.merge)
         .into_iter()
         .next()
@@ -925,9 +912,6 @@ fn wait(job: &Job, submitted: &Submitted, before: Option<SystemTime>) -> Result<
     let written = modified(&job.out).is_some_and(|t| Some(t) != before);
     let completed = merge_state.as_ref().is_none_or(|(s, _)| s == "COMPLETED");
     if written && completed {
-        for p in &problems {
-            eprintln!("srt: {p}");
-        }
         println!(
             "srt: wrote {} (merge job {}, {:.1} s after submitting)",
             job.out.display(),
@@ -935,6 +919,19 @@ fn wait(job: &Job, submitted: &Submitted, before: Option<SystemTime>) -> Result<
             start.elapsed().as_secs_f64()
         );
         return Ok(());
+    }
+    let mut problems = Vec::new();
+    if let Some((id, parts)) = &submitted.render {
+        let mut states = job_states(id);
+        states.sort();
+        for (task, state, code) in &states {
+            if parts.contains(task) && ended_badly(state) {
+                problems.push(format!(
+                    "task {task} of job {id}: {state} (exit code {code}); read {}",
+                    job.log(*task).display()
+                ));
+            }
+        }
     }
     let todo = job.parts_to_do(&mut problems);
     if !todo.is_empty() {
@@ -1003,6 +1000,23 @@ fn job_states(id: &str) -> Vec<(u32, String, String)> {
     run("scontrol", &["show", "job", "-o", id])
         .map(|t| parse_scontrol(&t))
         .unwrap_or_default()
+}
+
+/// Whether a job that has left the queue ended otherwise than by succeeding: any state but
+/// `COMPLETED` and those of a job still under way (which `sacct` may show for a moment after
+/// the controller let the job go).
+fn ended_badly(state: &str) -> bool {
+    let under_way = [
+        "COMPLETED",
+        "PENDING",
+        "RUNNING",
+        "COMPLETING",
+        "CONFIGURING",
+        "REQUEUED",
+        "RESIZING",
+        "SUSPENDED",
+    ];
+    !under_way.contains(&state)
 }
 
 /// `sacct -n -P -X -o JobID,State,ExitCode` lines (`123_4|FAILED|1:0`, `124|COMPLETED|0:0`)
@@ -1663,6 +1677,23 @@ mod tests {
                 (0, "CANCELLED".into(), "0:0".into())
             ]
         );
+    }
+
+    #[test]
+    fn failed_states_are_those_of_jobs_that_ended_otherwise_than_well() {
+        for bad in [
+            "FAILED",
+            "CANCELLED",
+            "TIMEOUT",
+            "OUT_OF_MEMORY",
+            "NODE_FAIL",
+            "PREEMPTED",
+        ] {
+            assert!(ended_badly(bad), "{bad}");
+        }
+        for fine in ["COMPLETED", "RUNNING", "PENDING", "COMPLETING"] {
+            assert!(!ended_badly(fine), "{fine}");
+        }
     }
 
     #[test]

@@ -127,7 +127,8 @@ pub struct SlurmArgs {
     /// merge wrote OUT.
     #[arg(long)]
     wait: bool,
-    /// Resubmit only the tasks whose part is missing, and the merge.
+    /// Resubmit only the tasks whose part is missing or of another render (other options or
+    /// scene files), and the merge.
     #[arg(long)]
     resume: bool,
     /// The render options (and -o OUT, the merged image).

@@ -49,7 +49,7 @@ impl Checkpoint {
     /// is the checkpoint of another render (changed scene, settings or size).
     pub fn open(path: &Path, render: u64, (width, height): (u32, u32)) -> Result<Self, String> {
         let name = path.display();
-        let header = format!("{MAGIC}\nrender {render:016x}\nsize {width} {height}\nend\n");
+        let header = header_text(render, (width, height));
         let mut file = std::fs::OpenOptions::new()
             .read(true)
             .write(true)
@@ -122,6 +122,12 @@ impl Checkpoint {
         drop(self.file);
         std::fs::remove_file(&self.path)
     }
+}
+
+/// The header of the checkpoint of the render with hash `render` of a `width`×`height` image
+/// (a file that starts otherwise is of another render).
+pub fn header_text(render: u64, (width, height): (u32, u32)) -> String {
+    format!("{MAGIC}\nrender {render:016x}\nsize {width} {height}\nend\n")
 }
 
 /// Reads whole, intact records into `done`; returns the bytes they take.

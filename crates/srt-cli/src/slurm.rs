@@ -462,14 +462,9 @@ impl Job {
     }
 
     /// The checkpoints among those of parts `ids` that are of another render (or no
-    /// checkpoint): srt render refuses them, so they go before the tasks run again. The
-    /// header compared is the one `crate::checkpoint` writes.
+    /// checkpoint): srt render refuses them, so they go before the tasks run again.
     fn stale_checkpoints(&self, ids: &[u32]) -> Vec<PathBuf> {
-        let (w, h) = self.size;
-        let header = format!(
-            "SRTCHECKPOINT 1\nrender {:016x}\nsize {w} {h}\nend\n",
-            self.hash
-        );
+        let header = crate::checkpoint::header_text(self.hash, self.size);
         ids.iter()
             .map(|&i| self.checkpoint(i))
             .filter(|path| {

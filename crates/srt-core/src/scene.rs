@@ -26,7 +26,7 @@ use crate::light::Light;
 use crate::material::Material;
 use crate::math::Transform;
 use crate::math::{Aabb, Ray, Real, Rgba, Vec3};
-use crate::shape::{InvalidShape, MeshData, Meshes, Shape, SurfacePoint};
+use crate::shape::{InvalidShape, MeshData, Meshes, Shape, SurfacePoint, TriRay};
 use crate::texture::Texture;
 
 /// Everything a scene is made of, before the BVH is built.
@@ -281,27 +281,31 @@ impl Scene {
         }
     }
 
-    /// The nearest hit of primitive `id` in `(t_min, t_max)`.
-    #[inline]
-    fn hit(&self, id: u32, ray: &Ray, t_min: Real, t_max: Real) -> Option<Real> {
+    /// The nearest hit of primitive `id` in `(t_min, t_max)`; `tri` is the ray's shear for
+    /// mesh triangles ([`TriRay::new`], made once per query).
+    #[inline(always)]
+    fn hit(&self, id: u32, ray: &Ray, tri: &TriRay, t_min: Real, t_max: Real) -> Option<Real> {
         let s = self.parts.shapes.len();
         if (id as usize) < s {
-            self.parts.shapes[id as usize].intersect(ray, t_min, t_max)
+            match &self.parts.shapes[id as usize] {
+                Shape::Triangle(t) => t.intersect_sheared(tri, t_min, t_max),
+                shape => shape.intersect(ray, t_min, t_max),
+            }
         } else {
             self.parts
                 .meshes
-                .intersect(id - s as u32, ray, t_min, t_max)
+                .intersect_sheared(id - s as u32, tri, t_min, t_max)
         }
     }
 
     /// How many times primitive `id` crosses the ray in `(t_min, t_max)`.
     #[inline]
-    fn crossings(&self, id: u32, ray: &Ray, t_min: Real, t_max: Real) -> u32 {
+    fn crossings(&self, id: u32, ray: &Ray, tri: &TriRay, t_min: Real, t_max: Real) -> u32 {
         let s = self.parts.shapes.len();
         if (id as usize) < s {
             self.parts.shapes[id as usize].crossings(ray, t_min, t_max)
         } else {
-            u32::from(self.hit(id, ray, t_min, t_max).is_some())
+            u32::from(self.hit(id, ray, tri, t_min, t_max).is_some())
         }
     }
 
@@ -346,9 +350,10 @@ impl Scene {
         t_max: Real,
         tests: &mut u64,
     ) -> Option<(u32, Real)> {
+        let tri = TriRay::new(ray);
         self.bvh.closest(ray, t_min, t_max, |i, limit| {
             *tests += 1;
-            self.hit(i, ray, t_min, limit)
+            self.hit(i, ray, &tri, t_min, limit)
         })
     }
 
@@ -356,14 +361,17 @@ impl Scene {
     /// mesh triangle after the shapes) and `t` in `(t_min, t_max)`.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
-        self.bvh
-            .closest(ray, t_min, t_max, |i, limit| self.hit(i, ray, t_min, limit))
+        let tri = TriRay::new(ray);
+        self.bvh.closest(ray, t_min, t_max, |i, limit| {
+            self.hit(i, ray, &tri, t_min, limit)
+        })
     }
 
     /// Closest hit by testing every primitive: the reference the BVH is tested against.
     pub fn intersect_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
+        let tri = TriRay::new(ray);
         list::closest(self.primitive_count(), t_max, |i, limit| {
-            self.hit(i, ray, t_min, limit)
+            self.hit(i, ray, &tri, t_min, limit)
         })
     }
 
@@ -374,8 +382,9 @@ impl Scene {
     #[inline]
     pub fn transmittance(&self, ray: &Ray, t_min: Real, t_max: Real) -> Vec3 {
         let mut factor = Vec3::ONE;
+        let tri = TriRay::new(ray);
         self.bvh.visit_ordered(ray, t_min, t_max, |i| {
-            self.pass(i, ray, t_min, t_max, &mut factor)
+            self.pass(i, ray, &tri, t_min, t_max, &mut factor)
         });
         factor
     }
@@ -383,8 +392,9 @@ impl Scene {
     /// [`Scene::transmittance`] by testing every shape.
     pub fn transmittance_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Vec3 {
         let mut factor = Vec3::ONE;
+        let tri = TriRay::new(ray);
         list::visit_all(self.primitive_count(), |i| {
-            self.pass(i, ray, t_min, t_max, &mut factor)
+            self.pass(i, ray, &tri, t_min, t_max, &mut factor)
         });
         factor
     }
@@ -392,8 +402,9 @@ impl Scene {
     /// Whether anything blocks the ray in `(t_min, t_max)` (any hit, transmitting or not):
     /// the BVH stops at the first hit it meets.
     pub fn occluded(&self, ray: &Ray, t_min: Real, t_max: Real) -> bool {
+        let tri = TriRay::new(ray);
         self.bvh.visit(ray, t_min, t_max, |i| {
-            if self.hit(i, ray, t_min, t_max).is_some() {
+            if self.hit(i, ray, &tri, t_min, t_max).is_some() {
                 Visit::Stop
             } else {
                 Visit::Continue
@@ -402,17 +413,25 @@ impl Scene {
     }
 
     #[inline]
-    fn pass(&self, i: u32, ray: &Ray, t_min: Real, t_max: Real, factor: &mut Vec3) -> Visit {
+    fn pass(
+        &self,
+        i: u32,
+        ray: &Ray,
+        tri: &TriRay,
+        t_min: Real,
+        t_max: Real,
+        factor: &mut Vec3,
+    ) -> Visit {
         let m = self.material(i);
         let t = m.transmission_weight().min(Vec3::ONE);
         if m.transmission <= 0.0 || t == Vec3::ZERO {
-            if self.hit(i, ray, t_min, t_max).is_some() {
+            if self.hit(i, ray, tri, t_min, t_max).is_some() {
                 *factor = Vec3::ZERO;
                 return Visit::Stop;
             }
             return Visit::Continue;
         }
-        let n = self.crossings(i, ray, t_min, t_max);
+        let n = self.crossings(i, ray, tri, t_min, t_max);
         if n > 0 {
             let n = n as i32;
             *factor *= Vec3::new(t.x.powi(n), t.y.powi(n), t.z.powi(n));

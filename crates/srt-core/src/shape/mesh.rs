@@ -26,7 +26,7 @@
 //! assert_eq!(meshes.intersect(0, &ray, 0.0, Real::INFINITY), None);
 //! ```
 
-use super::triangle::{has_area, hit, surface};
+use super::triangle::{has_area, hit, hit_sheared, surface, TriRay};
 use super::{InvalidShape, SurfacePoint};
 use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3};
 
@@ -190,7 +190,7 @@ impl Meshes {
     }
 
     /// The world-space vertices of triangle `tri`.
-    #[inline]
+    #[inline(always)]
     pub fn vertices(&self, tri: u32) -> [Vec3; 3] {
         self.triangles[tri as usize].map(|i| self.positions[i as usize])
     }
@@ -199,6 +199,18 @@ impl Meshes {
     #[inline]
     pub fn intersect(&self, tri: u32, ray: &Ray, t_min: Real, t_max: Real) -> Option<Real> {
         hit(&self.vertices(tri), ray, t_min, t_max).map(|h| h.0)
+    }
+
+    /// [`Meshes::intersect`] with the ray's shear made once per query (the same bits).
+    #[inline(always)]
+    pub(crate) fn intersect_sheared(
+        &self,
+        tri: u32,
+        ray: &TriRay,
+        t_min: Real,
+        t_max: Real,
+    ) -> Option<Real> {
+        hit_sheared(&self.vertices(tri), ray, t_min, t_max).map(|h| h.0)
     }
 
     /// The surface of triangle `tri` at the `t` that [`Meshes::intersect`] returned.

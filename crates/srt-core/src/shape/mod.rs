@@ -30,6 +30,7 @@ pub use mesh::{MeshData, Meshes};
 pub use oriented_box::OrientedBox;
 pub use polygon::Polygon;
 pub use sphere::Sphere;
+pub(crate) use triangle::TriRay;
 pub use triangle::{Triangle, TriangleAttributes};
 
 use crate::math::{Aabb, Ray, Real, Vec2, Vec3};

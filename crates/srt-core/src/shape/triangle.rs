@@ -88,6 +88,12 @@ impl Triangle {
         self.hit(ray, t_min, t_max).map(|h| h.0)
     }
 
+    /// [`Triangle::intersect`] with the ray's shear made once per query (the same bits).
+    #[inline(always)]
+    pub(crate) fn intersect_sheared(&self, ray: &TriRay, t_min: Real, t_max: Real) -> Option<Real> {
+        hit_sheared(&self.p, ray, t_min, t_max).map(|h| h.0)
+    }
+
     /// The surface at `t`, with interpolated normal and texture coordinates.
     pub fn surface(&self, ray: &Ray, t: Real) -> SurfacePoint {
         let attr = self.attributes.as_deref();
@@ -106,6 +112,43 @@ impl Triangle {
     }
 }
 
+/// The part of Woop, Benthin and Wald's watertight test that depends on the ray only: the
+/// axis the ray moves along most (`kz`), the two others (swapped for a negative `kz`
+/// direction, to keep the winding) and the shear. Made once per query and shared by every
+/// triangle the query tests, so that a triangle test is only its own arithmetic.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TriRay {
+    origin: Vec3,
+    kx: usize,
+    ky: usize,
+    kz: usize,
+    sx: Real,
+    sy: Real,
+    sz: Real,
+}
+
+impl TriRay {
+    /// The shear of `ray`.
+    #[inline]
+    pub(crate) fn new(ray: &Ray) -> Self {
+        let d = ray.dir;
+        let kz = d.abs().max_position();
+        let (mut kx, mut ky) = ((kz + 1) % 3, (kz + 2) % 3);
+        if d[kz] < 0.0 {
+            std::mem::swap(&mut kx, &mut ky);
+        }
+        Self {
+            origin: ray.origin,
+            kx,
+            ky,
+            kz,
+            sx: d[kx] / d[kz],
+            sy: d[ky] / d[kz],
+            sz: 1.0 / d[kz],
+        }
+    }
+}
+
 /// Woop, Benthin and Wald's watertight test of the triangle `p`: `(t, b0, b1, b2)` for a hit
 /// in `(t_min, t_max)`. Shared by [`Triangle`] and the triangles of a mesh, so both give the
 /// same bits.
@@ -116,18 +159,23 @@ pub(crate) fn hit(
     t_min: Real,
     t_max: Real,
 ) -> Option<(Real, Real, Real, Real)> {
-    let d = ray.dir;
-    let kz = d.abs().max_position();
-    let (mut kx, mut ky) = ((kz + 1) % 3, (kz + 2) % 3);
-    if d[kz] < 0.0 {
-        std::mem::swap(&mut kx, &mut ky);
-    }
-    let sx = d[kx] / d[kz];
-    let sy = d[ky] / d[kz];
-    let sz = 1.0 / d[kz];
-    let a = p[0] - ray.origin;
-    let b = p[1] - ray.origin;
-    let c = p[2] - ray.origin;
+    hit_sheared(p, &TriRay::new(ray), t_min, t_max)
+}
+
+/// [`hit`] with the ray's shear made beforehand ([`TriRay::new`]): the same operations in
+/// the same order, so the same bits.
+#[inline(always)]
+pub(crate) fn hit_sheared(
+    p: &[Vec3; 3],
+    r: &TriRay,
+    t_min: Real,
+    t_max: Real,
+) -> Option<(Real, Real, Real, Real)> {
+    let (kx, ky, kz) = (r.kx, r.ky, r.kz);
+    let (sx, sy, sz) = (r.sx, r.sy, r.sz);
+    let a = p[0] - r.origin;
+    let b = p[1] - r.origin;
+    let c = p[2] - r.origin;
     let (ax, ay) = (a[kx] - sx * a[kz], a[ky] - sy * a[kz]);
     let (bx, by) = (b[kx] - sx * b[kz], b[ky] - sy * b[kz]);
     let (cx, cy) = (c[kx] - sx * c[kz], c[ky] - sy * c[kz]);

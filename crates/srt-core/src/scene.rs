@@ -223,7 +223,13 @@ impl Scene {
         } else {
             bounds.extend((0..triangles as u32).map(|t| meshes.bounds(t)));
         }
-        let bvh = Bvh::build(&bounds);
+        let bvh = if parts.shapes.iter().all(|s| matches!(s, Shape::Triangle(_))) {
+            Bvh::build(&bounds)
+        } else {
+            let mut costs: Vec<Real> = parts.shapes.iter().map(test_cost).collect();
+            costs.resize(bounds.len(), 1.0);
+            Bvh::build_with_costs(&bounds, &costs)
+        };
         Ok(Self { parts, bvh })
     }
 
@@ -303,7 +309,10 @@ impl Scene {
     fn crossings(&self, id: u32, ray: &Ray, tri: &TriRay, t_min: Real, t_max: Real) -> u32 {
         let s = self.parts.shapes.len();
         if (id as usize) < s {
-            self.parts.shapes[id as usize].crossings(ray, t_min, t_max)
+            match &self.parts.shapes[id as usize] {
+                Shape::Triangle(t) => u32::from(t.intersect_sheared(tri, t_min, t_max).is_some()),
+                shape => shape.crossings(ray, t_min, t_max),
+            }
         } else {
             u32::from(self.hit(id, ray, tri, t_min, t_max).is_some())
         }
@@ -400,10 +409,10 @@ impl Scene {
     }
 
     /// Whether anything blocks the ray in `(t_min, t_max)` (any hit, transmitting or not):
-    /// the BVH stops at the first hit it meets.
+    /// the BVH walks nearest child first and stops at the first hit it meets.
     pub fn occluded(&self, ray: &Ray, t_min: Real, t_max: Real) -> bool {
         let tri = TriRay::new(ray);
-        self.bvh.visit(ray, t_min, t_max, |i| {
+        self.bvh.visit_ordered(ray, t_min, t_max, |i| {
             if self.hit(i, ray, &tri, t_min, t_max).is_some() {
                 Visit::Stop
             } else {
@@ -412,6 +421,11 @@ impl Scene {
         })
     }
 
+    /// One primitive of a shadow ray's walk: its crossings first (most primitives the walk
+    /// meets are missed, and then the material is not needed), then 0 and stop for an opaque
+    /// one, or the factor times `transmission · filter` per crossing. A crossing exists
+    /// exactly when the closest-hit test finds a hit (the same roots), so this is the test
+    /// an opaque shape would get.
     #[inline]
     fn pass(
         &self,
@@ -422,25 +436,35 @@ impl Scene {
         t_max: Real,
         factor: &mut Vec3,
     ) -> Visit {
+        let n = self.crossings(i, ray, tri, t_min, t_max);
+        if n == 0 {
+            return Visit::Continue;
+        }
         let m = self.material(i);
         let t = m.transmission_weight().min(Vec3::ONE);
         if m.transmission <= 0.0 || t == Vec3::ZERO {
-            if self.hit(i, ray, tri, t_min, t_max).is_some() {
-                *factor = Vec3::ZERO;
-                return Visit::Stop;
-            }
-            return Visit::Continue;
+            *factor = Vec3::ZERO;
+            return Visit::Stop;
         }
-        let n = self.crossings(i, ray, tri, t_min, t_max);
-        if n > 0 {
-            let n = n as i32;
-            *factor *= Vec3::new(t.x.powi(n), t.y.powi(n), t.z.powi(n));
-        }
+        let n = n as i32;
+        *factor *= Vec3::new(t.x.powi(n), t.y.powi(n), t.z.powi(n));
         if *factor == Vec3::ZERO {
             Visit::Stop
         } else {
             Visit::Continue
         }
+    }
+}
+
+/// What testing a shape costs relative to a (mesh) triangle, for the BVH's SAH
+/// ([`Bvh::build_with_costs`]): a polygon walks its vertices after a plane test, a box and a
+/// cone transform the ray first. Rough figures from callgrind counts of the tests, so that
+/// dear shapes end in smaller leaves; they change only how the tree is cut, never a result.
+fn test_cost(shape: &Shape) -> Real {
+    match shape {
+        Shape::Triangle(_) | Shape::Sphere(_) => 1.0,
+        Shape::Polygon(p) => 1.0 + 0.25 * p.vertices().len() as Real,
+        Shape::Box(_) | Shape::Cone(_) => 2.0,
     }
 }
 

@@ -20,8 +20,9 @@ use rayon::prelude::*;
 /// child order, so the arrays (and the images) are the same for any number of threads.
 ///
 /// Queries: [`Bvh::closest`] visits children nearest first and shrinks `t_max` as hits are
-/// found; [`Bvh::visit`] stops at the first primitive the visitor accepts (any hit, for
-/// shadows); [`Bvh::visit_ordered`] walks nearest first (shadows through glass).
+/// found; [`Bvh::visit_ordered`] walks nearest first and stops at the first primitive the
+/// visitor says stop to (any hit for shadows, and shadows through glass); [`Bvh::visit`]
+/// does the same in slot order.
 #[derive(Clone, Debug, Default)]
 pub struct Bvh {
     nodes: Vec<Node>,
@@ -158,6 +159,8 @@ struct Part {
 struct Builder<'a> {
     bounds: &'a [Aabb],
     centroids: &'a [Vec3],
+    /// The cost of testing each primitive, relative to a triangle; `None`: all 1.
+    costs: Option<&'a [Real]>,
 }
 
 impl Builder<'_> {
@@ -169,7 +172,7 @@ impl Builder<'_> {
         let split = if slice.len() <= 1 || depth >= MAX_DEPTH {
             None
         } else {
-            split(slice, self.bounds, self.centroids, &bounds)
+            split(slice, self.bounds, self.centroids, self.costs, &bounds)
         };
         Part {
             start,
@@ -280,8 +283,35 @@ impl Builder<'_> {
 impl Bvh {
     /// Builds the tree over primitives with these world bounds. Primitives with empty or
     /// non-finite bounds are left out (no ray can hit them). Node boxes hold the primitives'
-    /// [`Aabb::padded`] boxes, so the slab test never loses a touching ray.
+    /// [`Aabb::padded`] boxes, so the slab test never loses a touching ray. Every primitive
+    /// costs the same to test ([`Bvh::build_with_costs`] with all costs 1).
     pub fn build(bounds: &[Aabb]) -> Self {
+        Self::build_in(bounds, None)
+    }
+
+    /// [`Bvh::build`] where testing primitive `i` costs `costs[i]` (relative to a triangle,
+    /// 1): the SAH weighs a leaf by the sum of its primitives' costs instead of their count,
+    /// so dear primitives (polygons, quadrics) end in smaller leaves. All costs 1 build the
+    /// very tree [`Bvh::build`] builds. A cost that is missing (`costs` shorter than
+    /// `bounds`) or not a positive finite number counts as 1.
+    pub fn build_with_costs(bounds: &[Aabb], costs: &[Real]) -> Self {
+        if costs.len() == bounds.len() && costs.iter().all(|&c| c > 0.0 && c.is_finite()) {
+            Self::build_in(bounds, Some(costs))
+        } else {
+            let fixed: Vec<Real> = (0..bounds.len())
+                .map(|i| {
+                    costs
+                        .get(i)
+                        .copied()
+                        .filter(|&c| c > 0.0 && c.is_finite())
+                        .unwrap_or(1.0)
+                })
+                .collect();
+            Self::build_in(bounds, Some(&fixed))
+        }
+    }
+
+    fn build_in(bounds: &[Aabb], costs: Option<&[Real]>) -> Self {
         let mut indices: Vec<u32> = (0..bounds.len() as u32)
             .filter(|&i| {
                 let b = &bounds[i as usize];
@@ -296,6 +326,7 @@ impl Bvh {
         let builder = Builder {
             bounds,
             centroids: &centroids,
+            costs,
         };
         let mut nodes = Vec::new();
         let n = indices.len();
@@ -416,21 +447,7 @@ impl Bvh {
                 let (mask, enter) = simd::hit4(n, &r, t_min, limit);
                 let mask = mask & n.used();
                 if mask != 0 {
-                    // The hit children, nearest first (insertion sort of at most four).
-                    let mut order = [(0.0 as Real, 0u32, 0u32); WIDTH];
-                    let mut k = 0;
-                    for s in 0..WIDTH {
-                        if mask & (1 << s) != 0 {
-                            let e = (enter[s], n.child[s], n.count[s]);
-                            let mut j = k;
-                            while j > 0 && order[j - 1].0 > e.0 {
-                                order[j] = order[j - 1];
-                                j -= 1;
-                            }
-                            order[j] = e;
-                            k += 1;
-                        }
-                    }
+                    let (order, k) = nearest_first(n, mask, &enter);
                     for e in order[1..k].iter().rev() {
                         stack[top] = (e.1, e.2, e.0);
                         top += 1;
@@ -535,24 +552,77 @@ impl Bvh {
     }
 
     /// [`Bvh::visit`] nearest child first: primitives come roughly in the order the ray meets
-    /// them (shadows through glass, which stop at the first opaque one).
+    /// them, which finds a blocker sooner (any hit: shadow rays) and is the order shadows
+    /// through glass multiply their factors in. Stops at the first primitive the visitor
+    /// says stop to. The order is that of [`Bvh::closest`] when no hit shrinks its limit:
+    /// the hit children of a node sorted by entry distance (slot order among equal ones),
+    /// depth first.
     #[inline]
     pub fn visit_ordered(
         &self,
         ray: &Ray,
         t_min: Real,
         t_max: Real,
+        visit: impl FnMut(u32) -> Visit,
+    ) -> bool {
+        if self.nodes.is_empty() {
+            return false;
+        }
+        match self.depth {
+            d if d <= SMALL_DEPTH => {
+                self.visit_ordered_in::<{ stack_len(SMALL_DEPTH) }>(ray, t_min, t_max, visit)
+            }
+            d if d <= MEDIUM_DEPTH => {
+                self.visit_ordered_in::<{ stack_len(MEDIUM_DEPTH) }>(ray, t_min, t_max, visit)
+            }
+            _ => self.visit_ordered_in::<STACK>(ray, t_min, t_max, visit),
+        }
+    }
+
+    /// [`Bvh::visit_ordered`] with a stack of `N` entries (at least `stack_len(self.depth)`).
+    /// No entry on the stack is ever skipped: a child is pushed only when its entry is at
+    /// most `t_max`, which stays the limit.
+    #[inline]
+    fn visit_ordered_in<const N: usize>(
+        &self,
+        ray: &Ray,
+        t_min: Real,
+        t_max: Real,
         mut visit: impl FnMut(u32) -> Visit,
     ) -> bool {
-        self.closest(ray, t_min, t_max, |i, _| {
-            // Report no hit, so that the limit stays and every box along the ray is visited.
-            if visit(i) == Visit::Stop {
-                Some(Real::NEG_INFINITY)
+        let r = BoxRay::new(ray);
+        let mut stack = [(0u32, 0u32); N];
+        let mut top = 0usize;
+        // The entry being visited: (link, count); count 0 is a node.
+        let mut cur = (0u32, 0u32);
+        loop {
+            if cur.1 == 0 {
+                let n = &self.nodes[cur.0 as usize];
+                let (mask, enter) = simd::hit4(n, &r, t_min, t_max);
+                let mask = mask & n.used();
+                if mask != 0 {
+                    let (order, k) = nearest_first(n, mask, &enter);
+                    for e in order[1..k].iter().rev() {
+                        stack[top] = (e.1, e.2);
+                        top += 1;
+                    }
+                    cur = (order[0].1, order[0].2);
+                    continue;
+                }
             } else {
-                None
+                let first = cur.0 as usize;
+                for &i in &self.indices[first..first + cur.1 as usize] {
+                    if visit(i) == Visit::Stop {
+                        return true;
+                    }
+                }
             }
-        })
-        .is_some()
+            if top == 0 {
+                return false;
+            }
+            top -= 1;
+            cur = stack[top];
+        }
     }
 
     #[cfg(test)]
@@ -561,14 +631,37 @@ impl Bvh {
     }
 }
 
+/// The children of `n` that `mask` names, nearest entry first (an insertion sort of at most
+/// four; equal entries keep slot order): `(entry, link, count)` each, and how many.
+#[inline(always)]
+fn nearest_first(n: &Node, mask: u32, enter: &[Real; WIDTH]) -> ([(Real, u32, u32); WIDTH], usize) {
+    let mut order = [(0.0 as Real, 0u32, 0u32); WIDTH];
+    let mut k = 0;
+    for s in 0..WIDTH {
+        if mask & (1 << s) != 0 {
+            let e = (enter[s], n.child[s], n.count[s]);
+            let mut j = k;
+            while j > 0 && order[j - 1].0 > e.0 {
+                order[j] = order[j - 1];
+                j -= 1;
+            }
+            order[j] = e;
+            k += 1;
+        }
+    }
+    (order, k)
+}
+
 /// Chooses a split of `prims` by binned SAH and partitions them in place. Returns the size of
 /// the left part, or `None` when a leaf is cheaper (and small enough).
 fn split(
     prims: &mut [u32],
     bounds: &[Aabb],
     centroids: &[Vec3],
+    costs: Option<&[Real]>,
     node_bounds: &Aabb,
 ) -> Option<usize> {
+    let cost_of = |i: u32| costs.map_or(1.0, |c| c[i as usize]);
     let centroid_bounds = prims
         .iter()
         .fold(Aabb::EMPTY, |b, &i| b.include(centroids[i as usize]));
@@ -582,34 +675,44 @@ fn split(
     let bin_of = |i: u32| (((centroids[i as usize][axis] - lo) * scale) as usize).min(BINS - 1);
     let mut bin_bounds = [Aabb::EMPTY; BINS];
     let mut bin_count = [0usize; BINS];
+    // The summed test costs of each bin (with all costs 1, the counts: the same numbers).
+    let mut bin_cost = [0.0 as Real; BINS];
+    let mut leaf_cost = 0.0 as Real;
     for &i in prims.iter() {
         let b = bin_of(i);
         bin_bounds[b] = bin_bounds[b].union(bounds[i as usize]);
         bin_count[b] += 1;
+        let c = cost_of(i);
+        bin_cost[b] += c;
+        leaf_cost += c;
     }
-    // Sweep from the right to get the area and count of every right part.
+    // Sweep from the right to get the area, count and cost of every right part.
     let mut right_area = [0.0; BINS];
     let mut right_count = [0usize; BINS];
-    let (mut acc, mut n) = (Aabb::EMPTY, 0);
+    let mut right_cost = [0.0 as Real; BINS];
+    let (mut acc, mut n, mut c) = (Aabb::EMPTY, 0, 0.0 as Real);
     for b in (1..BINS).rev() {
         acc = acc.union(bin_bounds[b]);
         n += bin_count[b];
+        c += bin_cost[b];
         right_area[b] = acc.half_area();
         right_count[b] = n;
+        right_cost[b] = c;
     }
-    let (mut acc, mut n) = (Aabb::EMPTY, 0);
+    let (mut acc, mut n, mut c) = (Aabb::EMPTY, 0, 0.0 as Real);
     let mut best = (Real::INFINITY, 0usize);
     for b in 0..BINS - 1 {
         acc = acc.union(bin_bounds[b]);
         n += bin_count[b];
-        let cost = acc.half_area() * n as Real + right_area[b + 1] * right_count[b + 1] as Real;
+        c += bin_cost[b];
+        let cost = acc.half_area() * c + right_area[b + 1] * right_cost[b + 1];
         if n > 0 && right_count[b + 1] > 0 && cost < best.0 {
             best = (cost, b);
         }
     }
     let parent_area = node_bounds.half_area().max(Real::MIN_POSITIVE);
     let split_cost = TRAVERSAL_COST + best.0 / parent_area;
-    if best.0.is_infinite() || (split_cost >= prims.len() as Real && prims.len() <= MAX_LEAF) {
+    if best.0.is_infinite() || (split_cost >= leaf_cost && prims.len() <= MAX_LEAF) {
         return None;
     }
     // Partition: bins 0..=best.1 go left.
@@ -739,6 +842,63 @@ mod tests {
             a.sort_unstable();
             b.sort_unstable();
             assert_eq!(a, b);
+        }
+    }
+
+    #[test]
+    fn unit_costs_build_the_same_tree_and_dear_primitives_smaller_leaves() {
+        let boxes = grid_boxes(3000);
+        let plain = Bvh::build(&boxes);
+        let unit = Bvh::build_with_costs(&boxes, &vec![1.0; boxes.len()]);
+        assert_eq!(plain.nodes, unit.nodes);
+        assert_eq!(plain.indices, unit.indices);
+        // Bad costs count as 1.
+        let bad = Bvh::build_with_costs(&boxes, &[Real::NAN, -1.0]);
+        assert_eq!(plain.nodes, bad.nodes);
+        let dear = Bvh::build_with_costs(&boxes, &vec![6.0; boxes.len()]);
+        let mean_leaf = |b: &Bvh| boxes.len() as Real / leaves(b).len() as Real;
+        assert!(
+            mean_leaf(&dear) < mean_leaf(&plain),
+            "{} vs {}",
+            mean_leaf(&dear),
+            mean_leaf(&plain)
+        );
+    }
+
+    /// The ordered visit meets primitives in the order `closest` does when no hit shrinks its
+    /// limit (shadows through glass multiply in this order), and stops when told.
+    #[test]
+    fn ordered_visit_is_closests_order_and_stops() {
+        let boxes = grid_boxes(2000);
+        let bvh = Bvh::build(&boxes);
+        for k in 0..100 {
+            let a = k as Real * 0.53;
+            let ray = Ray::new(
+                Vec3::new(-2.0, 3.0 + a.sin(), 1.0),
+                Vec3::new(1.0, a.cos() * 0.4, (a * 0.7).sin() * 0.5),
+            );
+            let (mut by_closest, mut ordered) = (Vec::new(), Vec::new());
+            bvh.closest(&ray, 0.0, 40.0, |i, _| {
+                by_closest.push(i);
+                None
+            });
+            bvh.visit_ordered(&ray, 0.0, 40.0, |i| {
+                ordered.push(i);
+                Visit::Continue
+            });
+            assert_eq!(by_closest, ordered);
+            if let Some(&third) = ordered.get(2) {
+                let mut seen = Vec::new();
+                assert!(bvh.visit_ordered(&ray, 0.0, 40.0, |i| {
+                    seen.push(i);
+                    if i == third {
+                        Visit::Stop
+                    } else {
+                        Visit::Continue
+                    }
+                }));
+                assert_eq!(seen, ordered[..3]);
+            }
         }
     }
 

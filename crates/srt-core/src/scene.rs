@@ -223,7 +223,7 @@ impl Scene {
         } else {
             bounds.extend((0..triangles as u32).map(|t| meshes.bounds(t)));
         }
-        let bvh = if parts.shapes.iter().all(|s| matches!(s, Shape::Triangle(_))) {
+        let bvh = if parts.shapes.is_empty() {
             Bvh::build(&bounds)
         } else {
             let mut costs: Vec<Real> = parts.shapes.iter().map(test_cost).collect();
@@ -462,8 +462,9 @@ impl Scene {
 /// dear shapes end in smaller leaves; they change only how the tree is cut, never a result.
 fn test_cost(shape: &Shape) -> Real {
     match shape {
-        Shape::Triangle(_) | Shape::Sphere(_) => 1.0,
-        Shape::Polygon(p) => 1.0 + 0.25 * p.vertices().len() as Real,
+        Shape::Sphere(_) => 1.0,
+        Shape::Triangle(_) => 1.5,
+        Shape::Polygon(p) => 1.0 + 0.5 * p.vertices().len() as Real,
         Shape::Box(_) | Shape::Cone(_) => 2.0,
     }
 }

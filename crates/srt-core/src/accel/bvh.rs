@@ -447,12 +447,14 @@ impl Bvh {
                 let (mask, enter) = simd::hit4(n, &r, t_min, limit);
                 let mask = mask & n.used();
                 if mask != 0 {
-                    let (order, k) = nearest_first(n, mask, &enter);
-                    for e in order[1..k].iter().rev() {
-                        stack[top] = (e.1, e.2, e.0);
+                    let (order, k) = nearest_first(mask, &enter);
+                    for j in (1..k).rev() {
+                        let s = rank(order, j);
+                        stack[top] = (n.child[s], n.count[s], enter[s]);
                         top += 1;
                     }
-                    cur = (order[0].1, order[0].2);
+                    let s = rank(order, 0);
+                    cur = (n.child[s], n.count[s]);
                     continue;
                 }
             } else {
@@ -601,12 +603,14 @@ impl Bvh {
                 let (mask, enter) = simd::hit4(n, &r, t_min, t_max);
                 let mask = mask & n.used();
                 if mask != 0 {
-                    let (order, k) = nearest_first(n, mask, &enter);
-                    for e in order[1..k].iter().rev() {
-                        stack[top] = (e.1, e.2);
+                    let (order, k) = nearest_first(mask, &enter);
+                    for j in (1..k).rev() {
+                        let s = rank(order, j);
+                        stack[top] = (n.child[s], n.count[s]);
                         top += 1;
                     }
-                    cur = (order[0].1, order[0].2);
+                    let s = rank(order, 0);
+                    cur = (n.child[s], n.count[s]);
                     continue;
                 }
             } else {
@@ -631,25 +635,35 @@ impl Bvh {
     }
 }
 
-/// The children of `n` that `mask` names, nearest entry first (an insertion sort of at most
-/// four; equal entries keep slot order): `(entry, link, count)` each, and how many.
+/// The slots that `mask` names, nearest entry first (an insertion sort of at most four;
+/// equal entries keep slot order), packed one per byte (slot of rank `j` in bits `8j..8j+2`,
+/// read with [`rank`]), and how many. Kept in a register: sorting `(entry, link, count)`
+/// tuples in an array wrote them field by field and read the array back 16 bytes at a time,
+/// which stalled store-to-load forwarding (a seventh of the walk's time on the bunny,
+/// `perf annotate`).
 #[inline(always)]
-fn nearest_first(n: &Node, mask: u32, enter: &[Real; WIDTH]) -> ([(Real, u32, u32); WIDTH], usize) {
-    let mut order = [(0.0 as Real, 0u32, 0u32); WIDTH];
+fn nearest_first(mask: u32, enter: &[Real; WIDTH]) -> (u32, usize) {
+    let mut order = 0u32;
     let mut k = 0;
     for s in 0..WIDTH {
         if mask & (1 << s) != 0 {
-            let e = (enter[s], n.child[s], n.count[s]);
             let mut j = k;
-            while j > 0 && order[j - 1].0 > e.0 {
-                order[j] = order[j - 1];
+            while j > 0 && enter[rank(order, j - 1)] > enter[s] {
                 j -= 1;
             }
-            order[j] = e;
+            // Insert slot `s` at rank `j`: the ranks from `j` on move up one byte.
+            let below = (1u32 << (8 * j)) - 1;
+            order = (order & below) | ((order & !below) << 8) | ((s as u32) << (8 * j));
             k += 1;
         }
     }
     (order, k)
+}
+
+/// The slot of rank `j` in an order from [`nearest_first`].
+#[inline(always)]
+fn rank(order: u32, j: usize) -> usize {
+    ((order >> (8 * j)) & 3) as usize
 }
 
 /// Chooses a split of `prims` by binned SAH and partitions them in place. Returns the size of

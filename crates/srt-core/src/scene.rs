@@ -26,7 +26,7 @@ use crate::light::Light;
 use crate::material::Material;
 use crate::math::Transform;
 use crate::math::{Aabb, Ray, Real, Rgba, Vec3};
-use crate::shape::{InvalidShape, MeshData, Meshes, Shape, SurfacePoint};
+use crate::shape::{InvalidShape, MeshData, Meshes, Shape, SurfacePoint, TriRay};
 use crate::texture::Texture;
 
 /// Everything a scene is made of, before the BVH is built.
@@ -223,7 +223,13 @@ impl Scene {
         } else {
             bounds.extend((0..triangles as u32).map(|t| meshes.bounds(t)));
         }
-        let bvh = Bvh::build(&bounds);
+        let bvh = if parts.shapes.is_empty() {
+            Bvh::build(&bounds)
+        } else {
+            let mut costs: Vec<Real> = parts.shapes.iter().map(test_cost).collect();
+            costs.resize(bounds.len(), 1.0);
+            Bvh::build_with_costs(&bounds, &costs)
+        };
         Ok(Self { parts, bvh })
     }
 
@@ -281,27 +287,34 @@ impl Scene {
         }
     }
 
-    /// The nearest hit of primitive `id` in `(t_min, t_max)`.
-    #[inline]
-    fn hit(&self, id: u32, ray: &Ray, t_min: Real, t_max: Real) -> Option<Real> {
+    /// The nearest hit of primitive `id` in `(t_min, t_max)`; `tri` is the ray's shear for
+    /// mesh triangles ([`TriRay::new`], made once per query).
+    #[inline(always)]
+    fn hit(&self, id: u32, ray: &Ray, tri: &TriRay, t_min: Real, t_max: Real) -> Option<Real> {
         let s = self.parts.shapes.len();
         if (id as usize) < s {
-            self.parts.shapes[id as usize].intersect(ray, t_min, t_max)
+            match &self.parts.shapes[id as usize] {
+                Shape::Triangle(t) => t.intersect_sheared(tri, t_min, t_max),
+                shape => shape.intersect(ray, t_min, t_max),
+            }
         } else {
             self.parts
                 .meshes
-                .intersect(id - s as u32, ray, t_min, t_max)
+                .intersect_sheared(id - s as u32, tri, t_min, t_max)
         }
     }
 
     /// How many times primitive `id` crosses the ray in `(t_min, t_max)`.
     #[inline]
-    fn crossings(&self, id: u32, ray: &Ray, t_min: Real, t_max: Real) -> u32 {
+    fn crossings(&self, id: u32, ray: &Ray, tri: &TriRay, t_min: Real, t_max: Real) -> u32 {
         let s = self.parts.shapes.len();
         if (id as usize) < s {
-            self.parts.shapes[id as usize].crossings(ray, t_min, t_max)
+            match &self.parts.shapes[id as usize] {
+                Shape::Triangle(t) => u32::from(t.intersect_sheared(tri, t_min, t_max).is_some()),
+                shape => shape.crossings(ray, t_min, t_max),
+            }
         } else {
-            u32::from(self.hit(id, ray, t_min, t_max).is_some())
+            u32::from(self.hit(id, ray, tri, t_min, t_max).is_some())
         }
     }
 
@@ -346,9 +359,10 @@ impl Scene {
         t_max: Real,
         tests: &mut u64,
     ) -> Option<(u32, Real)> {
+        let tri = TriRay::new(ray);
         self.bvh.closest(ray, t_min, t_max, |i, limit| {
             *tests += 1;
-            self.hit(i, ray, t_min, limit)
+            self.hit(i, ray, &tri, t_min, limit)
         })
     }
 
@@ -356,14 +370,17 @@ impl Scene {
     /// mesh triangle after the shapes) and `t` in `(t_min, t_max)`.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
-        self.bvh
-            .closest(ray, t_min, t_max, |i, limit| self.hit(i, ray, t_min, limit))
+        let tri = TriRay::new(ray);
+        self.bvh.closest(ray, t_min, t_max, |i, limit| {
+            self.hit(i, ray, &tri, t_min, limit)
+        })
     }
 
     /// Closest hit by testing every primitive: the reference the BVH is tested against.
     pub fn intersect_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
+        let tri = TriRay::new(ray);
         list::closest(self.primitive_count(), t_max, |i, limit| {
-            self.hit(i, ray, t_min, limit)
+            self.hit(i, ray, &tri, t_min, limit)
         })
     }
 
@@ -374,8 +391,9 @@ impl Scene {
     #[inline]
     pub fn transmittance(&self, ray: &Ray, t_min: Real, t_max: Real) -> Vec3 {
         let mut factor = Vec3::ONE;
+        let tri = TriRay::new(ray);
         self.bvh.visit_ordered(ray, t_min, t_max, |i| {
-            self.pass(i, ray, t_min, t_max, &mut factor)
+            self.pass(i, ray, &tri, t_min, t_max, &mut factor)
         });
         factor
     }
@@ -383,17 +401,19 @@ impl Scene {
     /// [`Scene::transmittance`] by testing every shape.
     pub fn transmittance_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Vec3 {
         let mut factor = Vec3::ONE;
+        let tri = TriRay::new(ray);
         list::visit_all(self.primitive_count(), |i| {
-            self.pass(i, ray, t_min, t_max, &mut factor)
+            self.pass(i, ray, &tri, t_min, t_max, &mut factor)
         });
         factor
     }
 
     /// Whether anything blocks the ray in `(t_min, t_max)` (any hit, transmitting or not):
-    /// the BVH stops at the first hit it meets.
+    /// the BVH walks nearest child first and stops at the first hit it meets.
     pub fn occluded(&self, ray: &Ray, t_min: Real, t_max: Real) -> bool {
-        self.bvh.visit(ray, t_min, t_max, |i| {
-            if self.hit(i, ray, t_min, t_max).is_some() {
+        let tri = TriRay::new(ray);
+        self.bvh.visit_ordered(ray, t_min, t_max, |i| {
+            if self.hit(i, ray, &tri, t_min, t_max).is_some() {
                 Visit::Stop
             } else {
                 Visit::Continue
@@ -401,27 +421,51 @@ impl Scene {
         })
     }
 
+    /// One primitive of a shadow ray's walk: its crossings first (most primitives the walk
+    /// meets are missed, and then the material is not needed), then 0 and stop for an opaque
+    /// one, or the factor times `transmission · filter` per crossing. A crossing exists
+    /// exactly when the closest-hit test finds a hit (the same roots), so this is the test
+    /// an opaque shape would get.
     #[inline]
-    fn pass(&self, i: u32, ray: &Ray, t_min: Real, t_max: Real, factor: &mut Vec3) -> Visit {
+    fn pass(
+        &self,
+        i: u32,
+        ray: &Ray,
+        tri: &TriRay,
+        t_min: Real,
+        t_max: Real,
+        factor: &mut Vec3,
+    ) -> Visit {
+        let n = self.crossings(i, ray, tri, t_min, t_max);
+        if n == 0 {
+            return Visit::Continue;
+        }
         let m = self.material(i);
         let t = m.transmission_weight().min(Vec3::ONE);
         if m.transmission <= 0.0 || t == Vec3::ZERO {
-            if self.hit(i, ray, t_min, t_max).is_some() {
-                *factor = Vec3::ZERO;
-                return Visit::Stop;
-            }
-            return Visit::Continue;
+            *factor = Vec3::ZERO;
+            return Visit::Stop;
         }
-        let n = self.crossings(i, ray, t_min, t_max);
-        if n > 0 {
-            let n = n as i32;
-            *factor *= Vec3::new(t.x.powi(n), t.y.powi(n), t.z.powi(n));
-        }
+        let n = n as i32;
+        *factor *= Vec3::new(t.x.powi(n), t.y.powi(n), t.z.powi(n));
         if *factor == Vec3::ZERO {
             Visit::Stop
         } else {
             Visit::Continue
         }
+    }
+}
+
+/// What testing a shape costs relative to a (mesh) triangle, for the BVH's SAH
+/// ([`Bvh::build_with_costs`]): a polygon walks its vertices after a plane test, a box and a
+/// cone transform the ray first. Rough figures from callgrind counts of the tests, so that
+/// dear shapes end in smaller leaves; they change only how the tree is cut, never a result.
+fn test_cost(shape: &Shape) -> Real {
+    match shape {
+        Shape::Sphere(_) => 1.0,
+        Shape::Triangle(_) => 1.5,
+        Shape::Polygon(p) => 1.0 + 0.5 * p.vertices().len() as Real,
+        Shape::Box(_) | Shape::Cone(_) => 2.0,
     }
 }
 

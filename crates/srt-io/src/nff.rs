@@ -130,9 +130,10 @@ enum Entity<'a> {
 }
 
 /// A number that is finite in SRT's `Real` (with the `single` feature, `1e39` is not).
-fn real(t: &mut Tokens, what: &str) -> Result<Real, LoadError> {
+/// A number in SRT's precision; `what` names it in errors (formatted only for an error).
+fn real(t: &mut Tokens, what: impl std::fmt::Display) -> Result<Real, LoadError> {
     let tok = t.peek();
-    let v = t.number(what)?;
+    let v = t.number(&what)?;
     let r = v as Real;
     match tok {
         Some(tok) if !r.is_finite() => Err(t.error_at(
@@ -145,9 +146,9 @@ fn real(t: &mut Tokens, what: &str) -> Result<Real, LoadError> {
 
 fn v3(t: &mut Tokens, what: &str) -> Result<Vec3, LoadError> {
     Ok(Vec3::new(
-        real(t, &format!("{what} x"))?,
-        real(t, &format!("{what} y"))?,
-        real(t, &format!("{what} z"))?,
+        real(t, format_args!("{what} x"))?,
+        real(t, format_args!("{what} y"))?,
+        real(t, format_args!("{what} z"))?,
     ))
 }
 

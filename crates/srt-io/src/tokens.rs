@@ -140,7 +140,7 @@ impl<'a> Tokens<'a> {
     }
 
     /// The next token, which must be a finite number described by `what`.
-    pub fn number(&mut self, what: &str) -> Result<f64, LoadError> {
+    pub fn number(&mut self, what: impl std::fmt::Display) -> Result<f64, LoadError> {
         match self.next() {
             None => Err(self.error_at_end(format!("expected {what}, found the end of the file"))),
             Some(t) => match t.text.parse::<f64>() {

@@ -86,6 +86,16 @@ pub fn keep_on_signals(path: &Path) {
     *CHECKPOINT.lock().unwrap_or_else(|e| e.into_inner()) = Some(path.to_path_buf());
 }
 
+/// What a signal says instead of the output's fate, for a command that writes no output
+/// itself (`srt slurm --wait`).
+static INSTEAD: std::sync::Mutex<Option<String>> = std::sync::Mutex::new(None);
+
+/// Makes a signal say `note` (after "stopped by signal N; ") instead of whether the output
+/// was written.
+pub fn say_on_signals(note: impl Into<String>) {
+    *INSTEAD.lock().unwrap_or_else(|e| e.into_inner()) = Some(note.into());
+}
+
 /// On SIGINT or SIGTERM: remove the temporary file of an image being written, say so (and
 /// where a checkpoint keeps the finished tiles), and exit with 128 + the signal. Without the
 /// handler the process would die leaving the temporary file behind.
@@ -97,7 +107,10 @@ pub fn remove_temporary_files_on_signals() {
     std::thread::spawn(move || {
         if let Some(signal) = signals.forever().next() {
             srt_core::image::remove_unfinished_files();
-            if OUTPUT_WRITTEN.load(std::sync::atomic::Ordering::SeqCst) {
+            let instead = INSTEAD.lock().unwrap_or_else(|e| e.into_inner()).clone();
+            if let Some(note) = instead {
+                eprintln!("srt: stopped by signal {signal}; {note}");
+            } else if OUTPUT_WRITTEN.load(std::sync::atomic::Ordering::SeqCst) {
                 eprintln!("srt: stopped by signal {signal}; the output was already written");
             } else {
                 eprintln!("srt: stopped by signal {signal}; no output was written");

@@ -884,6 +884,10 @@ fn wait(job: &Job, submitted: &Submitted, before: Option<SystemTime>) -> Result<
         "srt: waiting for job {} (Ctrl-C stops waiting, not the jobs)",
         ids.join(" and ")
     );
+    crate::safety::say_on_signals(format!(
+        "stopped waiting: jobs {} go on (squeue shows them; srt slurm --resume --wait waits again once they have left)",
+        ids.join(" and ")
+    ));
     let start = Instant::now();
     let mut pause = Duration::from_millis(500);
     let mut errors = 0;

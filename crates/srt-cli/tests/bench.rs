@@ -2,23 +2,20 @@
 //! known in closed form): ray counts, hit percentages, thread-count independence, the camera
 //! line, and clear errors for meshes that cannot be benchmarked.
 
+mod common;
+
 use std::collections::BTreeMap;
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::process::Output;
 
 fn scratch(name: &str) -> PathBuf {
-    let d = PathBuf::from(env!("CARGO_TARGET_TMPDIR"))
-        .join("bench")
-        .join(name);
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    common::scratch("bench", name)
 }
 
 /// `srt bench MESH ARGS…`.
 fn bench(mesh: &Path, args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_srt"))
+    common::srt()
         .arg("bench")
         .arg(mesh)
         .args(args)

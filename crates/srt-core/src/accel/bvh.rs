@@ -1,16 +1,18 @@
 // Loops over child slots index several parallel arrays (boxes, links, counts) at once.
 #![allow(clippy::needless_range_loop)]
 
-use super::simd;
+use super::simd::{self, Stack};
 use super::Visit;
 use crate::math::{Aabb, Ray, Real, Vec3};
 use rayon::prelude::*;
 
 /// A 4-wide bounding volume hierarchy built by binned SAH (Wald 2007), stored flat with `u32`
 /// links. Each node holds the boxes of its (up to) four children as `f32` in structure-of-arrays
-/// form (`lo[axis][child]`, `hi[axis][child]`), rounded outward from the primitives'
-/// [`Aabb::padded`] boxes, so a ray that the exact test would let through is never lost; the
-/// slab test itself runs in [`Real`] (f64 by default) on those boxes. A child is either
+/// form (`corner[0][axis][child]` the lower corners, `corner[1][axis][child]` the upper ones),
+/// rounded outward from the primitives' [`Aabb::padded`] boxes; the slab test runs in `f32`
+/// too, four children at once, with the ray's origin and limits rounded outward and the
+/// parameters widened (see `simd`), so a ray that the exact test would let through is never
+/// lost, whatever the precision of [`Real`]. A child is either
 /// another node or a leaf: a range `indices[first..first + count]` of primitives handed to the
 /// intersector one after the other.
 ///
@@ -45,23 +47,23 @@ const NO_CHILD: u32 = u32::MAX;
 #[derive(Clone, Copy, Debug, PartialEq)]
 #[repr(C, align(64))]
 pub(crate) struct Node {
-    /// Lower corners: `lo[axis][child]`.
-    pub(crate) lo: [[f32; WIDTH]; 3],
-    /// Upper corners: `hi[axis][child]`.
-    pub(crate) hi: [[f32; WIDTH]; 3],
+    /// Corners: `corner[0][axis][child]` lower, `corner[1][axis][child]` upper (indexed by
+    /// side, so that a ray picks its entry and exit planes per axis without a branch).
+    pub(crate) corner: [[[f32; WIDTH]; 3]; 2],
     child: [u32; WIDTH],
     count: [u32; WIDTH],
 }
 
 impl Node {
-    const EMPTY: Node = Node {
-        lo: [[f32::INFINITY; WIDTH]; 3],
-        hi: [[f32::INFINITY; WIDTH]; 3],
+    pub(crate) const EMPTY: Node = Node {
+        corner: [[[f32::INFINITY; WIDTH]; 3]; 2],
         child: [NO_CHILD; WIDTH],
         count: [0; WIDTH],
     };
 
-    /// Bit `s` is set when slot `s` holds a child.
+    /// Bit `s` is set when slot `s` holds a child. The walks need not mask with it: the box
+    /// test never reports an unused slot (its box at +∞ gives an entry of NaN or an exit of
+    /// −∞ for any ray), which they assert in debug builds.
     #[inline]
     fn used(&self) -> u32 {
         let mut m = 0;
@@ -71,17 +73,17 @@ impl Node {
         m
     }
 
-    fn set_box(&mut self, slot: usize, b: &Aabb) {
+    pub(crate) fn set_box(&mut self, slot: usize, b: &Aabb) {
         for axis in 0..3 {
-            self.lo[axis][slot] = round_down(b.min[axis]);
-            self.hi[axis][slot] = round_up(b.max[axis]);
+            self.corner[0][axis][slot] = round_down(b.min[axis]);
+            self.corner[1][axis][slot] = round_up(b.max[axis]);
         }
     }
 }
 
 /// The largest `f32` not above `x`.
-#[inline]
-fn round_down(x: Real) -> f32 {
+#[inline(always)]
+pub(crate) fn round_down(x: Real) -> f32 {
     let f = x as f32;
     if (f as Real) > x {
         f.next_down()
@@ -91,8 +93,8 @@ fn round_down(x: Real) -> f32 {
 }
 
 /// The smallest `f32` not below `x`.
-#[inline]
-fn round_up(x: Real) -> f32 {
+#[inline(always)]
+pub(crate) fn round_up(x: Real) -> f32 {
     let f = x as f32;
     if (f as Real) < x {
         f.next_up()
@@ -101,22 +103,42 @@ fn round_up(x: Real) -> f32 {
     }
 }
 
-/// The ray as the box test wants it: origin and [`crate::math::safe_recip`] of the direction,
-/// per axis.
+/// The ray as the `f32` box test wants it, per axis (see `simd` for why it never misses):
+/// the side of the box the ray enters by, the origin rounded for the entry and for the exit,
+/// and the reciprocal of the direction.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct BoxRay {
-    pub(crate) origin: [Real; 3],
-    pub(crate) inv: [Real; 3],
+    /// The entry plane's side: 0 (lower corner) for a direction component `>= +0`, 1 (upper)
+    /// for one `<= -0`. The exit plane is the other side.
+    pub(crate) near_side: [usize; 3],
+    /// The origin rounded toward the entry plane's side, so that `plane − origin` is no
+    /// larger than exactly (positive direction) or no smaller (negative).
+    pub(crate) o_near: [f32; 3],
+    /// The origin rounded the other way, for the exit plane.
+    pub(crate) o_far: [f32; 3],
+    /// [`crate::math::safe_recip`] of the direction in `f32`, clamped to `±f32::MAX`.
+    pub(crate) inv: [f32; 3],
 }
 
 impl BoxRay {
-    #[inline]
-    fn new(ray: &Ray) -> Self {
+    #[inline(always)]
+    pub(crate) fn new(ray: &Ray) -> Self {
         let inv = crate::math::safe_recip(ray.dir);
-        Self {
-            origin: ray.origin.to_array(),
-            inv: inv.to_array(),
+        let mut r = Self {
+            near_side: [0; 3],
+            o_near: [0.0; 3],
+            o_far: [0.0; 3],
+            inv: [0.0; 3],
+        };
+        for axis in 0..3 {
+            let o = ray.origin[axis];
+            let negative = inv[axis].is_sign_negative();
+            let (down, up) = (round_down(o), round_up(o));
+            r.near_side[axis] = usize::from(negative);
+            (r.o_near[axis], r.o_far[axis]) = if negative { (down, up) } else { (up, down) };
+            r.inv[axis] = (inv[axis] as f32).clamp(-f32::MAX, f32::MAX);
         }
+        r
     }
 }
 
@@ -135,13 +157,10 @@ const MAX_DEPTH: usize = 60;
 const fn stack_len(depth: usize) -> usize {
     (WIDTH - 1) * (depth + 2) + 2
 }
-/// Entries of the traversal stack: enough for `MAX_DEPTH + 1` node levels.
+/// Entries of the traversal stack: enough for `MAX_DEPTH + 1` node levels. The stack is not
+/// zeroed on a query ([`Stack`]): zeroing one this size cost more than walking a shallow tree
+/// (gears.nff: twice the instructions).
 const STACK: usize = stack_len(MAX_DEPTH);
-/// Trees up to these depths traverse with a stack of their size: the stack is an array that
-/// is set to zero on every query, so one sized for the deepest tree allowed (3 KB in f64)
-/// cost more than the traversal of a shallow tree (gears.nff: twice the instructions).
-const SMALL_DEPTH: usize = 10;
-const MEDIUM_DEPTH: usize = 20;
 /// Nodes with at least this many primitives build their subtrees in parallel.
 const PARALLEL_MIN: usize = 4096;
 
@@ -280,6 +299,45 @@ impl Builder<'_> {
     }
 }
 
+/// The nearest hit so far of a closest-hit walk ([`Bvh::closest_by_leaf`]): the primitive
+/// and its `t`, and the limit that hits must stay below.
+#[derive(Clone, Copy, Debug)]
+pub struct Nearest {
+    best: Option<(u32, Real)>,
+    limit: Real,
+}
+
+impl Nearest {
+    /// The `t_max` to test the next primitive with: the limit, or the next value above it
+    /// once there is a hit, since the shapes' interval is open and a hit exactly at the limit
+    /// must be seen for a tie to go to the lower id, as in [`super::list::closest`].
+    #[inline(always)]
+    pub fn reach(&self) -> Real {
+        if self.best.is_some() {
+            self.limit.next_up()
+        } else {
+            self.limit
+        }
+    }
+
+    /// Offers primitive `i`'s hit at `t`, found with a `t_max` of [`Nearest::reach`] at some
+    /// point of this leaf: kept when below the current reach and nearer than the best so
+    /// far, or as near with a lower id. Offering the hits of a leaf in id order after
+    /// testing them all with the reach of the leaf's start keeps exactly what testing them
+    /// one after the other keeps (a test's `t` does not depend on its `t_max`).
+    #[inline(always)]
+    pub fn offer(&mut self, i: u32, t: Real) {
+        if !(t < self.reach()) {
+            return;
+        }
+        let limit = self.limit;
+        if t < limit || (t == limit && self.best.is_some_and(|b| i < b.0)) {
+            self.limit = t;
+            self.best = Some((i, t));
+        }
+    }
+}
+
 impl Bvh {
     /// Builds the tree over primitives with these world bounds. Primitives with empty or
     /// non-finite bounds are left out (no ray can hit them). Node boxes hold the primitives'
@@ -409,49 +467,65 @@ impl Bvh {
         ray: &Ray,
         t_min: Real,
         t_max: Real,
-        hit: impl FnMut(u32, Real) -> Option<Real>,
+        mut hit: impl FnMut(u32, Real) -> Option<Real>,
     ) -> Option<(u32, Real)> {
-        if self.nodes.is_empty() {
-            return None;
-        }
-        match self.depth {
-            d if d <= SMALL_DEPTH => {
-                self.closest_in::<{ stack_len(SMALL_DEPTH) }>(ray, t_min, t_max, hit)
+        self.closest_by_leaf(ray, t_min, t_max, |ids, nearest| {
+            for &i in ids {
+                if let Some(t) = hit(i, nearest.reach()) {
+                    nearest.offer(i, t);
+                }
             }
-            d if d <= MEDIUM_DEPTH => {
-                self.closest_in::<{ stack_len(MEDIUM_DEPTH) }>(ray, t_min, t_max, hit)
-            }
-            _ => self.closest_in::<STACK>(ray, t_min, t_max, hit),
-        }
+        })
     }
 
-    /// [`Bvh::closest`] with a stack of `N` entries (at least `stack_len(self.depth)`).
+    /// [`Bvh::closest`] that hands the intersector a leaf at a time: `leaf(ids, nearest)`
+    /// tests the primitives `ids` (in that order, or as if) with [`Nearest::reach`] as their
+    /// `t_max` and [`Nearest::offer`]s their hits, so that it can test several at once
+    /// (four triangles in SIMD lanes) and still find what [`Bvh::closest`] finds.
     #[inline]
-    fn closest_in<const N: usize>(
+    pub fn closest_by_leaf(
         &self,
         ray: &Ray,
         t_min: Real,
         t_max: Real,
-        mut hit: impl FnMut(u32, Real) -> Option<Real>,
+        leaf: impl FnMut(&[u32], &mut Nearest),
+    ) -> Option<(u32, Real)> {
+        if self.nodes.is_empty() {
+            return None;
+        }
+        self.closest_in(ray, t_min, t_max, leaf)
+    }
+
+    /// The walk of [`Bvh::closest_by_leaf`].
+    #[inline]
+    fn closest_in(
+        &self,
+        ray: &Ray,
+        t_min: Real,
+        t_max: Real,
+        mut leaf: impl FnMut(&[u32], &mut Nearest),
     ) -> Option<(u32, Real)> {
         let r = BoxRay::new(ray);
-        let mut best: Option<(u32, Real)> = None;
-        let mut limit = t_max;
-        let mut stack = [(0u32, 0u32, 0.0 as Real); N];
-        let mut top = 0usize;
+        let mut nearest = Nearest {
+            best: None,
+            limit: t_max,
+        };
+        // The limits as the f32 box test wants them: rounded outward.
+        let t_low = round_down(t_min);
+        let mut limit_high = round_up(t_max);
+        let mut stack = Stack::<(u32, u32, f32), STACK>::new();
         // The entry being visited: (link, count, entry t); count 0 is a node.
         let mut cur = (0u32, 0u32);
         loop {
             if cur.1 == 0 {
                 let n = &self.nodes[cur.0 as usize];
-                let (mask, enter) = simd::hit4(n, &r, t_min, limit);
-                let mask = mask & n.used();
+                let (mask, enter) = simd::hit4(n, &r, t_low, limit_high);
+                debug_assert_eq!(mask & !n.used(), 0, "an unused slot was hit");
                 if mask != 0 {
                     let (order, k) = nearest_first(mask, &enter);
                     for j in (1..k).rev() {
                         let s = rank(order, j);
-                        stack[top] = (n.child[s], n.count[s], enter[s]);
-                        top += 1;
+                        stack.push((n.child[s], n.count[s], enter[s]));
                     }
                     let s = rank(order, 0);
                     cur = (n.child[s], n.count[s]);
@@ -459,30 +533,18 @@ impl Bvh {
                 }
             } else {
                 let first = cur.0 as usize;
-                for &i in &self.indices[first..first + cur.1 as usize] {
-                    // Once there is a hit, ask for hits at `limit` too (the shapes' interval
-                    // is open), so that a tie goes to the lower id, as in the list.
-                    let reach = if best.is_some() {
-                        limit.next_up()
-                    } else {
-                        limit
-                    };
-                    if let Some(t) = hit(i, reach) {
-                        if t < limit || (t == limit && best.is_some_and(|b| i < b.0)) {
-                            limit = t;
-                            best = Some((i, t));
-                        }
-                    }
+                let before = nearest.limit;
+                leaf(&self.indices[first..first + cur.1 as usize], &mut nearest);
+                if nearest.limit != before {
+                    limit_high = round_up(nearest.limit);
                 }
             }
             // Next: the nearest pushed entry that still starts before the limit.
             loop {
-                if top == 0 {
-                    return best;
-                }
-                top -= 1;
-                let (link, count, t) = stack[top];
-                if t <= limit {
+                let Some((link, count, t)) = stack.pop() else {
+                    return nearest.best;
+                };
+                if t <= limit_high {
                     cur = (link, count);
                     break;
                 }
@@ -504,20 +566,12 @@ impl Bvh {
         if self.nodes.is_empty() {
             return false;
         }
-        match self.depth {
-            d if d <= SMALL_DEPTH => {
-                self.visit_in::<{ stack_len(SMALL_DEPTH) }>(ray, t_min, t_max, visit)
-            }
-            d if d <= MEDIUM_DEPTH => {
-                self.visit_in::<{ stack_len(MEDIUM_DEPTH) }>(ray, t_min, t_max, visit)
-            }
-            _ => self.visit_in::<STACK>(ray, t_min, t_max, visit),
-        }
+        self.visit_in(ray, t_min, t_max, visit)
     }
 
-    /// [`Bvh::visit`] with a stack of `N` entries (at least `stack_len(self.depth)`).
+    /// The walk of [`Bvh::visit`].
     #[inline]
-    fn visit_in<const N: usize>(
+    fn visit_in(
         &self,
         ray: &Ray,
         t_min: Real,
@@ -525,21 +579,19 @@ impl Bvh {
         mut visit: impl FnMut(u32) -> Visit,
     ) -> bool {
         let r = BoxRay::new(ray);
-        let mut stack = [0u32; N];
-        stack[0] = 0;
-        let mut top = 1usize;
-        while top > 0 {
-            top -= 1;
-            let n = &self.nodes[stack[top] as usize];
-            let (mask, _) = simd::hit4(n, &r, t_min, t_max);
-            let mask = mask & n.used();
+        let (t_low, t_high) = (round_down(t_min), round_up(t_max));
+        let mut stack = Stack::<u32, STACK>::new();
+        stack.push(0);
+        while let Some(node) = stack.pop() {
+            let n = &self.nodes[node as usize];
+            let (mask, _) = simd::hit4(n, &r, t_low, t_high);
+            debug_assert_eq!(mask & !n.used(), 0, "an unused slot was hit");
             for s in 0..WIDTH {
                 if mask & (1 << s) == 0 {
                     continue;
                 }
                 if n.count[s] == 0 {
-                    stack[top] = n.child[s];
-                    top += 1;
+                    stack.push(n.child[s]);
                 } else {
                     let first = n.child[s] as usize;
                     for &i in &self.indices[first..first + n.count[s] as usize] {
@@ -570,22 +622,14 @@ impl Bvh {
         if self.nodes.is_empty() {
             return false;
         }
-        match self.depth {
-            d if d <= SMALL_DEPTH => {
-                self.visit_ordered_in::<{ stack_len(SMALL_DEPTH) }>(ray, t_min, t_max, visit)
-            }
-            d if d <= MEDIUM_DEPTH => {
-                self.visit_ordered_in::<{ stack_len(MEDIUM_DEPTH) }>(ray, t_min, t_max, visit)
-            }
-            _ => self.visit_ordered_in::<STACK>(ray, t_min, t_max, visit),
-        }
+        self.visit_ordered_in(ray, t_min, t_max, visit)
     }
 
-    /// [`Bvh::visit_ordered`] with a stack of `N` entries (at least `stack_len(self.depth)`).
+    /// The walk of [`Bvh::visit_ordered`].
     /// No entry on the stack is ever skipped: a child is pushed only when its entry is at
     /// most `t_max`, which stays the limit.
     #[inline]
-    fn visit_ordered_in<const N: usize>(
+    fn visit_ordered_in(
         &self,
         ray: &Ray,
         t_min: Real,
@@ -593,21 +637,20 @@ impl Bvh {
         mut visit: impl FnMut(u32) -> Visit,
     ) -> bool {
         let r = BoxRay::new(ray);
-        let mut stack = [(0u32, 0u32); N];
-        let mut top = 0usize;
+        let (t_low, t_high) = (round_down(t_min), round_up(t_max));
+        let mut stack = Stack::<(u32, u32), STACK>::new();
         // The entry being visited: (link, count); count 0 is a node.
         let mut cur = (0u32, 0u32);
         loop {
             if cur.1 == 0 {
                 let n = &self.nodes[cur.0 as usize];
-                let (mask, enter) = simd::hit4(n, &r, t_min, t_max);
-                let mask = mask & n.used();
+                let (mask, enter) = simd::hit4(n, &r, t_low, t_high);
+                debug_assert_eq!(mask & !n.used(), 0, "an unused slot was hit");
                 if mask != 0 {
                     let (order, k) = nearest_first(mask, &enter);
                     for j in (1..k).rev() {
                         let s = rank(order, j);
-                        stack[top] = (n.child[s], n.count[s]);
-                        top += 1;
+                        stack.push((n.child[s], n.count[s]));
                     }
                     let s = rank(order, 0);
                     cur = (n.child[s], n.count[s]);
@@ -621,11 +664,10 @@ impl Bvh {
                     }
                 }
             }
-            if top == 0 {
+            let Some(next) = stack.pop() else {
                 return false;
-            }
-            top -= 1;
-            cur = stack[top];
+            };
+            cur = next;
         }
     }
 
@@ -642,7 +684,7 @@ impl Bvh {
 /// which stalled store-to-load forwarding (a seventh of the walk's time on the bunny,
 /// `perf annotate`).
 #[inline(always)]
-fn nearest_first(mask: u32, enter: &[Real; WIDTH]) -> (u32, usize) {
+fn nearest_first(mask: u32, enter: &[f32; WIDTH]) -> (u32, usize) {
     let mut order = 0u32;
     let mut k = 0;
     for s in 0..WIDTH {
@@ -762,8 +804,8 @@ mod tests {
             for s in 0..WIDTH {
                 if n.count[s] > 0 {
                     let b = Aabb {
-                        min: Vec3::new(n.lo[0][s] as Real, n.lo[1][s] as Real, n.lo[2][s] as Real),
-                        max: Vec3::new(n.hi[0][s] as Real, n.hi[1][s] as Real, n.hi[2][s] as Real),
+                        min: Vec3::from_array(n.corner[0].map(|c| c[s] as Real)),
+                        max: Vec3::from_array(n.corner[1].map(|c| c[s] as Real)),
                     };
                     out.push((b, n.child[s] as usize, n.count[s] as usize));
                 }

@@ -118,13 +118,13 @@ impl Triangle {
 /// triangle the query tests, so that a triangle test is only its own arithmetic.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct TriRay {
-    origin: Vec3,
-    kx: usize,
-    ky: usize,
-    kz: usize,
-    sx: Real,
-    sy: Real,
-    sz: Real,
+    pub(crate) origin: Vec3,
+    pub(crate) kx: usize,
+    pub(crate) ky: usize,
+    pub(crate) kz: usize,
+    pub(crate) sx: Real,
+    pub(crate) sy: Real,
+    pub(crate) sz: Real,
 }
 
 impl TriRay {

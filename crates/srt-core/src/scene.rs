@@ -20,7 +20,7 @@
 //! assert_eq!(scene.intersect(&ray, 0.0, Real::INFINITY), Some((0, 2.0)));
 //! ```
 
-use crate::accel::{list, Bvh, Nearest, Visit};
+use crate::accel::{list, Bvh, Visit};
 use crate::camera::Camera;
 use crate::light::Light;
 use crate::material::Material;
@@ -360,9 +360,9 @@ impl Scene {
         tests: &mut u64,
     ) -> Option<(u32, Real)> {
         let tri = TriRay::new(ray);
-        self.bvh.closest_by_leaf(ray, t_min, t_max, |ids, nearest| {
-            *tests += ids.len() as u64;
-            self.leaf_nearest(ids, ray, &tri, t_min, nearest)
+        self.bvh.closest(ray, t_min, t_max, |i, limit| {
+            *tests += 1;
+            self.hit(i, ray, &tri, t_min, limit)
         })
     }
 
@@ -371,47 +371,9 @@ impl Scene {
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
         let tri = TriRay::new(ray);
-        self.bvh.closest_by_leaf(ray, t_min, t_max, |ids, nearest| {
-            self.leaf_nearest(ids, ray, &tri, t_min, nearest)
+        self.bvh.closest(ray, t_min, t_max, |i, limit| {
+            self.hit(i, ray, &tri, t_min, limit)
         })
-    }
-
-    /// The primitives `ids` of a leaf tested for [`Scene::intersect`]: mesh triangles two at
-    /// a time where two come together (SIMD lanes, the same bits), the rest one by one.
-    #[inline(always)]
-    fn leaf_nearest(
-        &self,
-        ids: &[u32],
-        ray: &Ray,
-        tri: &TriRay,
-        t_min: Real,
-        nearest: &mut Nearest,
-    ) {
-        let shapes = self.parts.shapes.len() as u32;
-        let mut k = 0;
-        while k < ids.len() {
-            let i = ids[k];
-            if i >= shapes && k + 1 < ids.len() && ids[k + 1] >= shapes {
-                let j = ids[k + 1];
-                let pair = [i - shapes, j - shapes];
-                let [ti, tj] =
-                    self.parts
-                        .meshes
-                        .intersect_pair_sheared(pair, tri, t_min, nearest.reach());
-                if let Some(t) = ti {
-                    nearest.offer(i, t);
-                }
-                if let Some(t) = tj {
-                    nearest.offer(j, t);
-                }
-                k += 2;
-            } else {
-                if let Some(t) = self.hit(i, ray, tri, t_min, nearest.reach()) {
-                    nearest.offer(i, t);
-                }
-                k += 1;
-            }
-        }
     }
 
     /// Closest hit by testing every primitive: the reference the BVH is tested against.

@@ -682,22 +682,26 @@ impl Bvh {
 /// read with [`rank`]), and how many. Kept in a register: sorting `(entry, link, count)`
 /// tuples in an array wrote them field by field and read the array back 16 bytes at a time,
 /// which stalled store-to-load forwarding (a seventh of the walk's time on the bunny,
-/// `perf annotate`).
+/// `perf annotate`). `mask` is not 0.
 #[inline(always)]
 fn nearest_first(mask: u32, enter: &[f32; WIDTH]) -> (u32, usize) {
-    let mut order = 0u32;
-    let mut k = 0;
-    for s in 0..WIDTH {
-        if mask & (1 << s) != 0 {
-            let mut j = k;
-            while j > 0 && enter[rank(order, j - 1)] > enter[s] {
-                j -= 1;
-            }
-            // Insert slot `s` at rank `j`: the ranks from `j` on move up one byte.
-            let below = (1u32 << (8 * j)) - 1;
-            order = (order & below) | ((order & !below) << 8) | ((s as u32) << (8 * j));
-            k += 1;
+    debug_assert_ne!(mask, 0);
+    // The lowest slot first, the others inserted after it (most masks name one or two).
+    let first = mask.trailing_zeros();
+    let mut order = first;
+    let mut k = 1;
+    let mut rest = mask & (mask - 1);
+    while rest != 0 {
+        let s = rest.trailing_zeros() as usize;
+        rest &= rest - 1;
+        let mut j = k;
+        while j > 0 && enter[rank(order, j - 1)] > enter[s] {
+            j -= 1;
         }
+        // Insert slot `s` at rank `j`: the ranks from `j` on move up one byte.
+        let below = (1u32 << (8 * j)) - 1;
+        order = (order & below) | ((order & !below) << 8) | ((s as u32) << (8 * j));
+        k += 1;
     }
     (order, k)
 }

@@ -24,7 +24,6 @@ pub mod list;
 mod simd;
 
 pub use bvh::{Bvh, Nearest};
-pub(crate) use simd::triangles2;
 
 /// What a visitor wants after seeing a primitive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -33,8 +33,6 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::bvh::{BoxRay, Node, WIDTH};
-use crate::math::{Real, Vec3};
-use crate::shape::triangle::TriRay;
 use std::mem::MaybeUninit;
 
 /// A stack of at most `N` entries that is not zeroed when made: a traversal makes one per
@@ -170,102 +168,12 @@ pub(crate) fn hit4(n: &Node, r: &BoxRay, t_min: f32, t_max: f32) -> (u32, [f32; 
     hit4_scalar(n, r, t_min, t_max)
 }
 
-/// Woop, Benthin and Wald's watertight test ([`hit_sheared`]) of two triangles at once:
-/// lane `j` of the result is what `hit_sheared(&p[j], r, t_min, t_max)` returns as `t`, bit
-/// for bit (the same operations in the same order; SSE2 rounds as the scalar code does, and
-/// nothing is fused). Used for pairs of mesh triangles in a leaf.
-#[cfg(all(target_arch = "x86_64", not(feature = "single")))]
-#[inline(always)]
-pub(crate) fn triangles2(
-    p: &[[Vec3; 3]; 2],
-    r: &TriRay,
-    t_min: Real,
-    t_max: Real,
-) -> [Option<Real>; 2] {
-    use std::arch::x86_64::*;
-    let (kx, ky, kz) = (r.kx, r.ky, r.kz);
-    let mut t = [0.0f64; 2];
-    // SAFETY: SSE2 is in the x86_64 baseline, so every intrinsic here is available on any
-    // x86_64 CPU; the one store writes two f64 into `t`, a `[f64; 2]`, unaligned.
-    let mask = unsafe {
-        // Vertex `v`'s component `k` of both triangles, minus the origin's.
-        let rel = |v: usize, k: usize| {
-            _mm_sub_pd(_mm_set_pd(p[1][v][k], p[0][v][k]), _mm_set1_pd(r.origin[k]))
-        };
-        let (sx, sy, sz) = (_mm_set1_pd(r.sx), _mm_set1_pd(r.sy), _mm_set1_pd(r.sz));
-        let (a_z, b_z, c_z) = (rel(0, kz), rel(1, kz), rel(2, kz));
-        let ax = _mm_sub_pd(rel(0, kx), _mm_mul_pd(sx, a_z));
-        let ay = _mm_sub_pd(rel(0, ky), _mm_mul_pd(sy, a_z));
-        let bx = _mm_sub_pd(rel(1, kx), _mm_mul_pd(sx, b_z));
-        let by = _mm_sub_pd(rel(1, ky), _mm_mul_pd(sy, b_z));
-        let cx = _mm_sub_pd(rel(2, kx), _mm_mul_pd(sx, c_z));
-        let cy = _mm_sub_pd(rel(2, ky), _mm_mul_pd(sy, c_z));
-        let u = _mm_sub_pd(_mm_mul_pd(cx, by), _mm_mul_pd(cy, bx));
-        let v = _mm_sub_pd(_mm_mul_pd(ax, cy), _mm_mul_pd(ay, cx));
-        let w = _mm_sub_pd(_mm_mul_pd(bx, ay), _mm_mul_pd(by, ax));
-        let zero = _mm_setzero_pd();
-        let negative = _mm_or_pd(
-            _mm_or_pd(_mm_cmplt_pd(u, zero), _mm_cmplt_pd(v, zero)),
-            _mm_cmplt_pd(w, zero),
-        );
-        let positive = _mm_or_pd(
-            _mm_or_pd(_mm_cmpgt_pd(u, zero), _mm_cmpgt_pd(v, zero)),
-            _mm_cmpgt_pd(w, zero),
-        );
-        let det = _mm_add_pd(_mm_add_pd(u, v), w);
-        let t_scaled = _mm_add_pd(
-            _mm_add_pd(
-                _mm_mul_pd(u, _mm_mul_pd(sz, a_z)),
-                _mm_mul_pd(v, _mm_mul_pd(sz, b_z)),
-            ),
-            _mm_mul_pd(w, _mm_mul_pd(sz, c_z)),
-        );
-        let tv = _mm_div_pd(t_scaled, det);
-        let inside = _mm_andnot_pd(_mm_and_pd(negative, positive), _mm_cmpneq_pd(det, zero));
-        let in_range = _mm_and_pd(
-            _mm_cmpgt_pd(tv, _mm_set1_pd(t_min)),
-            _mm_cmplt_pd(tv, _mm_set1_pd(t_max)),
-        );
-        _mm_storeu_pd(t.as_mut_ptr(), tv);
-        _mm_movemask_pd(_mm_and_pd(inside, in_range))
-    };
-    [
-        (mask & 1 != 0).then_some(t[0]),
-        (mask & 2 != 0).then_some(t[1]),
-    ]
-}
-
-/// [`triangles2`] one triangle after the other, where there is no SIMD path (and the
-/// `single` build, whose test has an f64 fallback per edge).
-#[cfg(any(test, not(target_arch = "x86_64"), feature = "single"))]
-#[inline(always)]
-pub(crate) fn triangles2_scalar(
-    p: &[[Vec3; 3]; 2],
-    r: &TriRay,
-    t_min: Real,
-    t_max: Real,
-) -> [Option<Real>; 2] {
-    [0, 1].map(|j| crate::shape::triangle::hit_sheared(&p[j], r, t_min, t_max).map(|h| h.0))
-}
-
-/// [`triangles2_scalar`] where there is no SIMD path.
-#[cfg(any(not(target_arch = "x86_64"), feature = "single"))]
-#[inline(always)]
-pub(crate) fn triangles2(
-    p: &[[Vec3; 3]; 2],
-    r: &TriRay,
-    t_min: Real,
-    t_max: Real,
-) -> [Option<Real>; 2] {
-    triangles2_scalar(p, r, t_min, t_max)
-}
-
 #[cfg(test)]
 mod tests {
     use super::super::bvh::{round_down, round_up};
     use super::*;
     use crate::accel::Bvh;
-    use crate::math::{safe_recip, Aabb, Ray};
+    use crate::math::{safe_recip, Aabb, Ray, Real, Vec3};
 
     /// A small deterministic generator (xorshift), so the test needs no dependency.
     struct Rng(u64);
@@ -411,61 +319,6 @@ mod tests {
             hits += 1;
         }
         assert!(hits > 5000, "{hits} hits checked");
-    }
-
-    /// Pairs of triangles: random ones, ones sharing an edge or a vertex with the ray through
-    /// it, degenerate ones and ones seen edge on, against rays from everywhere.
-    #[test]
-    fn simd_and_scalar_triangle_tests_agree_bit_for_bit() {
-        let mut rng = Rng(0x6A09_E667_F3BC_C908);
-        let point = |rng: &mut Rng| Vec3::new(rng.next(), rng.next(), rng.next()) * 4.0 - 2.0;
-        let (mut hits, mut misses) = (0, 0);
-        for k in 0..20_000 {
-            let a = [point(&mut rng), point(&mut rng), point(&mut rng)];
-            let mut b = [point(&mut rng), point(&mut rng), point(&mut rng)];
-            match k % 4 {
-                0 => b = [a[1], a[0], b[2]], // the shared edge, the other way round
-                1 => b = [a[0], a[0], b[2]], // degenerate
-                2 => b = [a[0], a[1], a[0] + (a[1] - a[0]) * 0.5], // collinear
-                _ => {}
-            }
-            let o = point(&mut rng) * 2.0;
-            // Aim at a vertex, an edge's midpoint or inside now and then, else anywhere.
-            let aim = match k % 5 {
-                0 => a[0],
-                1 => (a[0] + a[1]) * 0.5,
-                2 => (a[0] + a[1] + a[2]) / 3.0,
-                _ => point(&mut rng),
-            };
-            let mut d = aim - o;
-            if k % 11 == 0 {
-                d.z = 0.0;
-            }
-            if d == Vec3::ZERO {
-                continue;
-            }
-            let ray = TriRay::new(&Ray::new(o, d));
-            let t_max = if k % 3 == 0 {
-                Real::INFINITY
-            } else {
-                rng.next() * 3.0
-            };
-            let p = [a, b];
-            let simd = triangles2(&p, &ray, 1.0e-9, t_max);
-            let scalar = triangles2_scalar(&p, &ray, 1.0e-9, t_max);
-            assert_eq!(
-                simd.map(|t| t.map(Real::to_bits)),
-                scalar.map(|t| t.map(Real::to_bits))
-            );
-            for t in simd {
-                if t.is_some() {
-                    hits += 1;
-                } else {
-                    misses += 1;
-                }
-            }
-        }
-        assert!(hits > 5000 && misses > 5000, "{hits} hits, {misses} misses");
     }
 
     #[test]

@@ -213,19 +213,6 @@ impl Meshes {
         hit_sheared(&self.vertices(tri), ray, t_min, t_max).map(|h| h.0)
     }
 
-    /// [`Meshes::intersect_sheared`] of two triangles at once (SIMD lanes where there are
-    /// some): the same bits as testing one after the other.
-    #[inline(always)]
-    pub(crate) fn intersect_pair_sheared(
-        &self,
-        tris: [u32; 2],
-        ray: &TriRay,
-        t_min: Real,
-        t_max: Real,
-    ) -> [Option<Real>; 2] {
-        crate::accel::triangles2(&tris.map(|t| self.vertices(t)), ray, t_min, t_max)
-    }
-
     /// The surface of triangle `tri` at the `t` that [`Meshes::intersect`] returned.
     pub fn surface(&self, tri: u32, ray: &Ray, t: Real) -> SurfacePoint {
         let m = self.mesh_of(tri);

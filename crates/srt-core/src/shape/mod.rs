@@ -23,7 +23,7 @@ mod mesh;
 mod oriented_box;
 mod polygon;
 mod sphere;
-pub(crate) mod triangle;
+mod triangle;
 
 pub use cone::Cone;
 pub use mesh::{MeshData, Meshes};

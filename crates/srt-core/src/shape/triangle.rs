@@ -118,13 +118,13 @@ impl Triangle {
 /// triangle the query tests, so that a triangle test is only its own arithmetic.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct TriRay {
-    pub(crate) origin: Vec3,
-    pub(crate) kx: usize,
-    pub(crate) ky: usize,
-    pub(crate) kz: usize,
-    pub(crate) sx: Real,
-    pub(crate) sy: Real,
-    pub(crate) sz: Real,
+    origin: Vec3,
+    kx: usize,
+    ky: usize,
+    kz: usize,
+    sx: Real,
+    sy: Real,
+    sz: Real,
 }
 
 impl TriRay {
@@ -173,9 +173,10 @@ pub(crate) fn hit_sheared(
 ) -> Option<(Real, Real, Real, Real)> {
     let (kx, ky, kz) = (r.kx, r.ky, r.kz);
     let (sx, sy, sz) = (r.sx, r.sy, r.sz);
-    let a = p[0] - r.origin;
-    let b = p[1] - r.origin;
-    let c = p[2] - r.origin;
+    // As arrays: indexing a vector by a run-time axis is a three-way branch.
+    let a = (p[0] - r.origin).to_array();
+    let b = (p[1] - r.origin).to_array();
+    let c = (p[2] - r.origin).to_array();
     let (ax, ay) = (a[kx] - sx * a[kz], a[ky] - sy * a[kz]);
     let (bx, by) = (b[kx] - sx * b[kz], b[ky] - sy * b[kz]);
     let (cx, cy) = (c[kx] - sx * c[kz], c[ky] - sy * c[kz]);

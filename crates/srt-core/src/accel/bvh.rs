@@ -103,6 +103,25 @@ pub(crate) fn round_up(x: Real) -> f32 {
     }
 }
 
+/// An `f32` not below `x` (by at most three ulps), without a branch: the per-query roundings of
+/// the origin and the limits, where [`round_up`]'s exactness cost more than the ulp it saves
+/// (its `next_up` was a tenth of a bunny ray's instructions). Proof sketch for a finite `x`
+/// of magnitude below `f32::MAX`: `y = x + (|x|·2⁻²³ + 2⁻¹⁴⁹)` exceeds `x` by at least
+/// `|x|·2⁻²³·(1 − 2⁻⁵¹)` plus the subnormal step, and converting `y` to `f32` moves it by at
+/// most half an ulp, `|y|·2⁻²⁴` (or 2⁻¹⁵⁰ among subnormals), which is less. ±∞ stays.
+#[inline(always)]
+pub(crate) fn above(x: Real) -> f32 {
+    const STEP: Real = 1.0 / (1u32 << 23) as Real;
+    const TINY: Real = f32::from_bits(1) as Real;
+    (x + (x.abs() * STEP + TINY)) as f32
+}
+
+/// An `f32` not above `x` (by at most three ulps): [`above`] mirrored.
+#[inline(always)]
+pub(crate) fn below(x: Real) -> f32 {
+    -above(-x)
+}
+
 /// The ray as the `f32` box test wants it, per axis (see `simd` for why it never misses):
 /// the side of the box the ray enters by, the origin rounded for the entry and for the exit,
 /// and the reciprocal of the direction.
@@ -133,7 +152,7 @@ impl BoxRay {
         for axis in 0..3 {
             let o = ray.origin[axis];
             let negative = inv[axis].is_sign_negative();
-            let (down, up) = (round_down(o), round_up(o));
+            let (down, up) = (below(o), above(o));
             r.near_side[axis] = usize::from(negative);
             (r.o_near[axis], r.o_far[axis]) = if negative { (down, up) } else { (up, down) };
             r.inv[axis] = (inv[axis] as f32).clamp(-f32::MAX, f32::MAX);
@@ -511,8 +530,8 @@ impl Bvh {
             limit: t_max,
         };
         // The limits as the f32 box test wants them: rounded outward.
-        let t_low = round_down(t_min);
-        let mut limit_high = round_up(t_max);
+        let t_low = below(t_min);
+        let mut limit_high = above(t_max);
         let mut stack = Stack::<(u32, u32, f32), STACK>::new();
         // The entry being visited: (link, count, entry t); count 0 is a node.
         let mut cur = (0u32, 0u32);
@@ -536,7 +555,7 @@ impl Bvh {
                 let before = nearest.limit;
                 leaf(&self.indices[first..first + cur.1 as usize], &mut nearest);
                 if nearest.limit != before {
-                    limit_high = round_up(nearest.limit);
+                    limit_high = above(nearest.limit);
                 }
             }
             // Next: the nearest pushed entry that still starts before the limit.
@@ -579,7 +598,7 @@ impl Bvh {
         mut visit: impl FnMut(u32) -> Visit,
     ) -> bool {
         let r = BoxRay::new(ray);
-        let (t_low, t_high) = (round_down(t_min), round_up(t_max));
+        let (t_low, t_high) = (below(t_min), above(t_max));
         let mut stack = Stack::<u32, STACK>::new();
         stack.push(0);
         while let Some(node) = stack.pop() {
@@ -637,7 +656,7 @@ impl Bvh {
         mut visit: impl FnMut(u32) -> Visit,
     ) -> bool {
         let r = BoxRay::new(ray);
-        let (t_low, t_high) = (round_down(t_min), round_up(t_max));
+        let (t_low, t_high) = (below(t_min), above(t_max));
         let mut stack = Stack::<(u32, u32), STACK>::new();
         // The entry being visited: (link, count); count 0 is a node.
         let mut cur = (0u32, 0u32);
@@ -845,6 +864,26 @@ mod tests {
         assert!((round_down(x) as Real) <= x && (round_up(x) as Real) >= x);
         assert!((round_down(-x) as Real) <= -x && (round_up(-x) as Real) >= -x);
         assert_eq!(round_up(Real::INFINITY), f32::INFINITY);
+        // The branch-free roundings of the queries: outward, by at most three ulps, for
+        // values of every magnitude and sign, f32 values themselves, subnormals and 0.
+        let mut x: Real = 3.0e-45;
+        while x < 1.0e38 {
+            for v in [x, -x, (x as f32) as Real, -((x as f32) as Real)] {
+                let (lo, hi) = (below(v), above(v));
+                assert!(
+                    (lo as Real) <= v && (hi as Real) >= v,
+                    "{v:e}: {lo:e} {hi:e}"
+                );
+                let three_up = round_up(v).next_up().next_up().next_up();
+                let three_down = round_down(v).next_down().next_down().next_down();
+                assert!(hi <= three_up, "{v:e}: {hi:e}");
+                assert!(lo >= three_down, "{v:e}: {lo:e}");
+            }
+            x *= 1.37;
+        }
+        assert!(above(0.0) >= 0.0 && below(0.0) <= 0.0);
+        assert_eq!(above(Real::INFINITY), f32::INFINITY);
+        assert_eq!(below(Real::NEG_INFINITY), f32::NEG_INFINITY);
         // A box whose corners are not f32 values still holds them as f32.
         let b = Aabb::new(Vec3::splat(0.1), Vec3::splat(0.3));
         let bvh = Bvh::build(&[b]);

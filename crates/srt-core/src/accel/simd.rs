@@ -170,7 +170,7 @@ pub(crate) fn hit4(n: &Node, r: &BoxRay, t_min: f32, t_max: f32) -> (u32, [f32; 
 
 #[cfg(test)]
 mod tests {
-    use super::super::bvh::{round_down, round_up};
+    use super::super::bvh::{above, below};
     use super::*;
     use crate::accel::Bvh;
     use crate::math::{safe_recip, Aabb, Ray, Real, Vec3};
@@ -305,7 +305,7 @@ mod tests {
                 continue;
             };
             let r = BoxRay::new(&Ray::new(o, d));
-            let (mask, enter) = hit4(&node, &r, round_down(t_min), round_up(t_max));
+            let (mask, enter) = hit4(&node, &r, below(t_min), above(t_max));
             assert_eq!(mask & !1, 0, "an unused slot was hit by {o:?} {d:?}");
             assert!(
                 mask & 1 == 1,

@@ -321,7 +321,7 @@ impl Builder<'_> {
 /// The nearest hit so far of a closest-hit walk ([`Bvh::closest_by_leaf`]): the primitive
 /// and its `t`, and the limit that hits must stay below.
 #[derive(Clone, Copy, Debug)]
-pub struct Nearest {
+pub(crate) struct Nearest {
     best: Option<(u32, Real)>,
     limit: Real,
 }
@@ -331,7 +331,7 @@ impl Nearest {
     /// once there is a hit, since the shapes' interval is open and a hit exactly at the limit
     /// must be seen for a tie to go to the lower id, as in [`super::list::closest`].
     #[inline(always)]
-    pub fn reach(&self) -> Real {
+    pub(crate) fn reach(&self) -> Real {
         if self.best.is_some() {
             self.limit.next_up()
         } else {
@@ -345,7 +345,7 @@ impl Nearest {
     /// testing them all with the reach of the leaf's start keeps exactly what testing them
     /// one after the other keeps (a test's `t` does not depend on its `t_max`).
     #[inline(always)]
-    pub fn offer(&mut self, i: u32, t: Real) {
+    pub(crate) fn offer(&mut self, i: u32, t: Real) {
         if !(t < self.reach()) {
             return;
         }
@@ -499,10 +499,11 @@ impl Bvh {
 
     /// [`Bvh::closest`] that hands the intersector a leaf at a time: `leaf(ids, nearest)`
     /// tests the primitives `ids` (in that order, or as if) with [`Nearest::reach`] as their
-    /// `t_max` and [`Nearest::offer`]s their hits, so that it can test several at once
-    /// (four triangles in SIMD lanes) and still find what [`Bvh::closest`] finds.
+    /// `t_max` and [`Nearest::offer`]s their hits, so that a test of several primitives at
+    /// once still finds what [`Bvh::closest`] finds. (A two-lane SSE2 triangle test on top
+    /// of it was measured and removed: gathering the lanes cost more than they saved.)
     #[inline]
-    pub fn closest_by_leaf(
+    pub(crate) fn closest_by_leaf(
         &self,
         ray: &Ray,
         t_min: Real,

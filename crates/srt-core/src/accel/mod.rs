@@ -23,7 +23,7 @@ pub mod list;
 #[allow(unsafe_code)]
 mod simd;
 
-pub use bvh::{Bvh, Nearest};
+pub use bvh::Bvh;
 
 /// What a visitor wants after seeing a primitive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -25,9 +25,10 @@
 //! just before the nearest hit so far is still visited, and the entries can prune and order
 //! the walk. The limits are rounded outward too: `t_min` down, `t_max` up. Reciprocals
 //! beyond `f32::MAX` (a direction component of 0, or below 3·10⁻³⁹) are clamped to it, so
-//! that `0 · inv` is 0 and never NaN; a ray parallel to a slab and outside it gets an entry
-//! of +∞ there, whose lower bound is NaN, which `max(t_min, NaN)` keeps and `NaN <= x`
-//! rejects: a miss, as in exact arithmetic.
+//! that `0 · inv` is 0 and never NaN. A ray parallel to a slab and outside it gets an exit
+//! below zero there (a miss), or an entry that is huge (a miss unless `t_max` is larger: a
+//! harmless extra visit) or +∞, whose lower bound is NaN, which `max(t_min, NaN)` keeps and
+//! `NaN <= x` rejects: a miss, as in exact arithmetic.
 
 // Loops over child slots index several parallel arrays (boxes, links, counts) at once.
 #![allow(clippy::needless_range_loop)]

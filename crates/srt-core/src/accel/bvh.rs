@@ -30,7 +30,7 @@ pub struct Bvh {
     nodes: Vec<Node>,
     indices: Vec<u32>,
     bounds: Aabb,
-    /// [`Bvh::depth`], kept so that a traversal takes a stack no larger than the tree needs.
+    /// [`Bvh::depth`], measured once after the build (for statistics).
     depth: usize,
 }
 
@@ -318,45 +318,6 @@ impl Builder<'_> {
     }
 }
 
-/// The nearest hit so far of a closest-hit walk ([`Bvh::closest_by_leaf`]): the primitive
-/// and its `t`, and the limit that hits must stay below.
-#[derive(Clone, Copy, Debug)]
-pub(crate) struct Nearest {
-    best: Option<(u32, Real)>,
-    limit: Real,
-}
-
-impl Nearest {
-    /// The `t_max` to test the next primitive with: the limit, or the next value above it
-    /// once there is a hit, since the shapes' interval is open and a hit exactly at the limit
-    /// must be seen for a tie to go to the lower id, as in [`super::list::closest`].
-    #[inline(always)]
-    pub(crate) fn reach(&self) -> Real {
-        if self.best.is_some() {
-            self.limit.next_up()
-        } else {
-            self.limit
-        }
-    }
-
-    /// Offers primitive `i`'s hit at `t`, found with a `t_max` of [`Nearest::reach`] at some
-    /// point of this leaf: kept when below the current reach and nearer than the best so
-    /// far, or as near with a lower id. Offering the hits of a leaf in id order after
-    /// testing them all with the reach of the leaf's start keeps exactly what testing them
-    /// one after the other keeps (a test's `t` does not depend on its `t_max`).
-    #[inline(always)]
-    pub(crate) fn offer(&mut self, i: u32, t: Real) {
-        if !(t < self.reach()) {
-            return;
-        }
-        let limit = self.limit;
-        if t < limit || (t == limit && self.best.is_some_and(|b| i < b.0)) {
-            self.limit = t;
-            self.best = Some((i, t));
-        }
-    }
-}
-
 impl Bvh {
     /// Builds the tree over primitives with these world bounds. Primitives with empty or
     /// non-finite bounds are left out (no ray can hit them). Node boxes hold the primitives'
@@ -486,50 +447,26 @@ impl Bvh {
         ray: &Ray,
         t_min: Real,
         t_max: Real,
-        mut hit: impl FnMut(u32, Real) -> Option<Real>,
-    ) -> Option<(u32, Real)> {
-        self.closest_by_leaf(ray, t_min, t_max, |ids, nearest| {
-            for &i in ids {
-                if let Some(t) = hit(i, nearest.reach()) {
-                    nearest.offer(i, t);
-                }
-            }
-        })
-    }
-
-    /// [`Bvh::closest`] that hands the intersector a leaf at a time: `leaf(ids, nearest)`
-    /// tests the primitives `ids` (in that order, or as if) with [`Nearest::reach`] as their
-    /// `t_max` and [`Nearest::offer`]s their hits, so that a test of several primitives at
-    /// once still finds what [`Bvh::closest`] finds. (A two-lane SSE2 triangle test on top
-    /// of it was measured and removed: gathering the lanes cost more than they saved.)
-    #[inline]
-    pub(crate) fn closest_by_leaf(
-        &self,
-        ray: &Ray,
-        t_min: Real,
-        t_max: Real,
-        leaf: impl FnMut(&[u32], &mut Nearest),
+        hit: impl FnMut(u32, Real) -> Option<Real>,
     ) -> Option<(u32, Real)> {
         if self.nodes.is_empty() {
             return None;
         }
-        self.closest_in(ray, t_min, t_max, leaf)
+        self.closest_in(ray, t_min, t_max, hit)
     }
 
-    /// The walk of [`Bvh::closest_by_leaf`].
+    /// The walk of [`Bvh::closest`].
     #[inline]
     fn closest_in(
         &self,
         ray: &Ray,
         t_min: Real,
         t_max: Real,
-        mut leaf: impl FnMut(&[u32], &mut Nearest),
+        mut hit: impl FnMut(u32, Real) -> Option<Real>,
     ) -> Option<(u32, Real)> {
         let r = BoxRay::new(ray);
-        let mut nearest = Nearest {
-            best: None,
-            limit: t_max,
-        };
+        let mut best: Option<(u32, Real)> = None;
+        let mut limit = t_max;
         // The limits as the f32 box test wants them: rounded outward.
         let t_low = below(t_min);
         let mut limit_high = above(t_max);
@@ -553,16 +490,27 @@ impl Bvh {
                 }
             } else {
                 let first = cur.0 as usize;
-                let before = nearest.limit;
-                leaf(&self.indices[first..first + cur.1 as usize], &mut nearest);
-                if nearest.limit != before {
-                    limit_high = above(nearest.limit);
+                for &i in &self.indices[first..first + cur.1 as usize] {
+                    // Once there is a hit, ask for hits at `limit` too (the shapes' interval
+                    // is open), so that a tie goes to the lower id, as in the list.
+                    let reach = if best.is_some() {
+                        limit.next_up()
+                    } else {
+                        limit
+                    };
+                    if let Some(t) = hit(i, reach) {
+                        if t < limit || (t == limit && best.is_some_and(|b| i < b.0)) {
+                            limit = t;
+                            limit_high = above(t);
+                            best = Some((i, t));
+                        }
+                    }
                 }
             }
             // Next: the nearest pushed entry that still starts before the limit.
             loop {
                 let Some((link, count, t)) = stack.pop() else {
-                    return nearest.best;
+                    return best;
                 };
                 if t <= limit_high {
                     cur = (link, count);

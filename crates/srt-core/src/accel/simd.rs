@@ -232,7 +232,8 @@ mod tests {
     /// The `f32` test reports every box the `Real` slab test ([`Aabb::hit`]) reports, with
     /// an entry no later, for the rays where rounding matters most: origins on a box's faces,
     /// edges and corners and just inside or outside them, rays along a face, axis-parallel
-    /// rays, and boxes far from the origin of the coordinates (where an f32 origin is off by
+    /// rays, rays that graze an edge or a corner, and boxes far from the origin of the
+    /// coordinates (where an f32 origin is off by
     /// far more than the distance to the face).
     #[test]
     fn f32_test_never_misses_what_the_real_test_hits() {
@@ -295,8 +296,31 @@ mod tests {
             if d == Vec3::ZERO {
                 continue;
             }
-            let d = d.normalize();
-            let t_min = if k % 4 == 0 { 1.0e-9 } else { 0.0 };
+            let mut d = d.normalize();
+            // Now and then a ray aimed at a point on an edge or a corner of the box: it
+            // grazes it, entering and leaving at about the same t.
+            if k % 7 == 3 {
+                let mut aim = c;
+                for axis in 0..3 {
+                    aim[axis] = match (rng.next() * 3.0) as u32 {
+                        0 => kept.min[axis],
+                        1 => kept.max[axis],
+                        _ => c[axis] + (rng.next() * 2.0 - 1.0) * h[axis],
+                    };
+                }
+                if aim == o {
+                    continue;
+                }
+                d = (aim - o).normalize();
+            }
+            let mut t_min = if k % 4 == 0 { 1.0e-9 } else { 0.0 };
+            // A grazing ray whose walk starts where it meets the box (a secondary ray leaving
+            // a surface on the box's edge): entry, exit and t_min all about equal.
+            if k % 7 == 3 && k % 2 == 0 {
+                if let Some(e) = kept.hit(o, safe_recip(d), 0.0, Real::INFINITY) {
+                    t_min = e;
+                }
+            }
             let t_max = if k % 3 == 0 {
                 Real::INFINITY
             } else {

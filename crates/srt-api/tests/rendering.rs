@@ -378,6 +378,44 @@ fn a_texture_modulates_ambient_and_diffuse() {
 }
 
 #[test]
+fn a_textured_sphere_shows_its_texture() {
+    // The shader asks a sphere for its (trigonometric) texture coordinates only when the
+    // material has a texture: a checker of 8 squares per unit of (u, v) on a sphere lit from
+    // the eye must show both of its colours, and the same sphere untextured only one.
+    use srt_core::texture::Texture;
+    let render = |textured: bool| {
+        let mut ctx = Context::default();
+        ctx.light_model_ambient(rgba(0.0, 0.0, 0.0, 1.0)).unwrap();
+        ctx.begin_scene().unwrap();
+        ctx.light_position(Vec4::new(0.0, 0.0, 1.0, 0.0)).unwrap();
+        if textured {
+            let checker =
+                Texture::checker(rgba(1.0, 1.0, 1.0, 1.0), rgba(0.25, 0.25, 0.25, 1.0), 8.0)
+                    .unwrap();
+            let id = ctx.create_texture(checker).unwrap();
+            ctx.bind_texture(Some(id)).unwrap();
+        }
+        ctx.create_sphere(Vec3::new(0.0, 0.0, -5.0), 1.0).unwrap();
+        let scene = ctx.end_scene().unwrap();
+        // Rays at the sphere's centre region: the diffuse term is near its peak there, so the
+        // checker's factor of four shows as two clusters of values.
+        (0..64)
+            .map(|k| {
+                let x = (k % 8) as Real * 0.05 - 0.175;
+                let y = (k / 8) as Real * 0.05 - 0.175;
+                trace(&scene, 1, Vec3::ZERO, Vec3::new(x, y, -4.0)).x
+            })
+            .collect::<Vec<Real>>()
+    };
+    let bright = |v: &[Real]| v.iter().filter(|&&x| x > 0.6).count();
+    let dark = |v: &[Real]| v.iter().filter(|&&x| x < 0.3).count();
+    let with = render(true);
+    assert!(bright(&with) > 0 && dark(&with) > 0, "{with:?}");
+    let without = render(false);
+    assert_eq!(dark(&without), 0, "{without:?}");
+}
+
+#[test]
 fn aov_channels_give_depth_normal_and_id() {
     use srt_core::render::Aov;
     let mut ctx = Context::with_size(33, 33).unwrap();

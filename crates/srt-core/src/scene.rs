@@ -279,38 +279,47 @@ impl Scene {
     /// The shading point of primitive `id` for the hit at `t` that [`Scene::intersect`]
     /// returned for this ray.
     pub fn surface(&self, id: u32, ray: &Ray, t: Real) -> SurfacePoint {
+        self.surface_with(id, ray, t, true)
+    }
+
+    /// [`Scene::surface`]; `uv: false` says the texture coordinates are not needed (see
+    /// [`Shape::surface_with`]).
+    pub fn surface_with(&self, id: u32, ray: &Ray, t: Real, uv: bool) -> SurfacePoint {
         let s = self.parts.shapes.len();
         if (id as usize) < s {
-            self.parts.shapes[id as usize].surface(ray, t)
+            self.parts.shapes[id as usize].surface_with(ray, t, uv)
         } else {
             self.parts.meshes.surface(id - s as u32, ray, t)
         }
     }
 
     /// The nearest hit of primitive `id` in `(t_min, t_max)`; `tri` is the ray's shear for
-    /// mesh triangles ([`TriRay::new`], made once per query).
+    /// triangles ([`TriRay::new`]), made by the first triangle a query tests and kept for the
+    /// others (a query that meets no triangle, a miss or a sphere scene, never makes it).
     #[inline(always)]
-    fn hit(&self, id: u32, ray: &Ray, tri: &TriRay, t_min: Real, t_max: Real) -> Option<Real> {
+    fn hit(&self, id: u32, ray: &Ray, tri: &LazyTriRay, t_min: Real, t_max: Real) -> Option<Real> {
         let s = self.parts.shapes.len();
         if (id as usize) < s {
             match &self.parts.shapes[id as usize] {
-                Shape::Triangle(t) => t.intersect_sheared(tri, t_min, t_max),
+                Shape::Triangle(t) => t.intersect_sheared(tri.get(ray), t_min, t_max),
                 shape => shape.intersect(ray, t_min, t_max),
             }
         } else {
             self.parts
                 .meshes
-                .intersect_sheared(id - s as u32, tri, t_min, t_max)
+                .intersect_sheared(id - s as u32, tri.get(ray), t_min, t_max)
         }
     }
 
     /// How many times primitive `id` crosses the ray in `(t_min, t_max)`.
     #[inline]
-    fn crossings(&self, id: u32, ray: &Ray, tri: &TriRay, t_min: Real, t_max: Real) -> u32 {
+    fn crossings(&self, id: u32, ray: &Ray, tri: &LazyTriRay, t_min: Real, t_max: Real) -> u32 {
         let s = self.parts.shapes.len();
         if (id as usize) < s {
             match &self.parts.shapes[id as usize] {
-                Shape::Triangle(t) => u32::from(t.intersect_sheared(tri, t_min, t_max).is_some()),
+                Shape::Triangle(t) => {
+                    u32::from(t.intersect_sheared(tri.get(ray), t_min, t_max).is_some())
+                }
                 shape => shape.crossings(ray, t_min, t_max),
             }
         } else {
@@ -359,7 +368,7 @@ impl Scene {
         t_max: Real,
         tests: &mut u64,
     ) -> Option<(u32, Real)> {
-        let tri = TriRay::new(ray);
+        let tri = LazyTriRay::default();
         self.bvh.closest(ray, t_min, t_max, |i, limit| {
             *tests += 1;
             self.hit(i, ray, &tri, t_min, limit)
@@ -370,7 +379,7 @@ impl Scene {
     /// mesh triangle after the shapes) and `t` in `(t_min, t_max)`.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
-        let tri = TriRay::new(ray);
+        let tri = LazyTriRay::default();
         self.bvh.closest(ray, t_min, t_max, |i, limit| {
             self.hit(i, ray, &tri, t_min, limit)
         })
@@ -378,7 +387,7 @@ impl Scene {
 
     /// Closest hit by testing every primitive: the reference the BVH is tested against.
     pub fn intersect_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
-        let tri = TriRay::new(ray);
+        let tri = LazyTriRay::default();
         list::closest(self.primitive_count(), t_max, |i, limit| {
             self.hit(i, ray, &tri, t_min, limit)
         })
@@ -391,7 +400,7 @@ impl Scene {
     #[inline]
     pub fn transmittance(&self, ray: &Ray, t_min: Real, t_max: Real) -> Vec3 {
         let mut factor = Vec3::ONE;
-        let tri = TriRay::new(ray);
+        let tri = LazyTriRay::default();
         self.bvh.visit_ordered(ray, t_min, t_max, |i| {
             self.pass(i, ray, &tri, t_min, t_max, &mut factor)
         });
@@ -401,7 +410,7 @@ impl Scene {
     /// [`Scene::transmittance`] by testing every shape.
     pub fn transmittance_reference(&self, ray: &Ray, t_min: Real, t_max: Real) -> Vec3 {
         let mut factor = Vec3::ONE;
-        let tri = TriRay::new(ray);
+        let tri = LazyTriRay::default();
         list::visit_all(self.primitive_count(), |i| {
             self.pass(i, ray, &tri, t_min, t_max, &mut factor)
         });
@@ -411,7 +420,7 @@ impl Scene {
     /// Whether anything blocks the ray in `(t_min, t_max)` (any hit, transmitting or not):
     /// the BVH walks nearest child first and stops at the first hit it meets.
     pub fn occluded(&self, ray: &Ray, t_min: Real, t_max: Real) -> bool {
-        let tri = TriRay::new(ray);
+        let tri = LazyTriRay::default();
         self.bvh.visit_ordered(ray, t_min, t_max, |i| {
             if self.hit(i, ray, &tri, t_min, t_max).is_some() {
                 Visit::Stop
@@ -431,7 +440,7 @@ impl Scene {
         &self,
         i: u32,
         ray: &Ray,
-        tri: &TriRay,
+        tri: &LazyTriRay,
         t_min: Real,
         t_max: Real,
         factor: &mut Vec3,
@@ -453,6 +462,19 @@ impl Scene {
         } else {
             Visit::Continue
         }
+    }
+}
+
+/// A query's [`TriRay`], made when its first triangle is tested (`get`) and kept for the
+/// rest of the query.
+#[derive(Default)]
+struct LazyTriRay(std::cell::OnceCell<TriRay>);
+
+impl LazyTriRay {
+    /// The shear of `ray` (always the query's ray).
+    #[inline(always)]
+    fn get(&self, ray: &Ray) -> &TriRay {
+        self.0.get_or_init(|| TriRay::new(ray))
     }
 }
 

@@ -113,7 +113,8 @@ impl<'a> Tracer<'a> {
 
     fn shade(&mut self, ray: &Ray, id: u32, t: Real, depth: u32, weight: Real) -> Rgba {
         let scene = self.scene;
-        let sp = scene.surface(id, ray, t);
+        // Texture coordinates only for a textured material (a sphere's costly trigonometry).
+        let sp = scene.surface_with(id, ray, t, scene.material(id).texture.is_some());
         let textured = scene.material_at(id, sp.uv);
         let m = &textured;
         let d = ray.dir.normalize();
@@ -225,6 +226,11 @@ impl<'a> Tracer<'a> {
             }
             let f = shadow * factor;
             ambient_diffuse += m.diffuse.truncate() * light.diffuse.truncate() * (f * ndl);
+            // A material or light without specular adds exactly nothing (0 times a finite
+            // product): skip the power.
+            if m.specular.truncate() == Vec3::ZERO || light.specular.truncate() == Vec3::ZERO {
+                continue;
+            }
             let cosine = match m.specular_model {
                 SpecularModel::BlinnPhong => ns.dot((l + view).normalize_or_zero()),
                 SpecularModel::Phong => reflect(-l, ns).dot(view),

@@ -114,6 +114,12 @@ impl Cone {
 
     /// The surface at `t`; u goes round the axis, v along it.
     pub fn surface(&self, ray: &Ray, t: Real) -> SurfacePoint {
+        self.surface_with(ray, t, true)
+    }
+
+    /// [`Cone::surface`], with the texture coordinates (an `atan2`) only when `uv` is true;
+    /// `Vec2::ZERO` otherwise.
+    pub fn surface_with(&self, ray: &Ray, t: Real, uv: bool) -> SurfacePoint {
         let p = self.to_world.ray_to_object(ray).at(t);
         let k = self.apex_radius - self.base_radius;
         let r = self.base_radius + k * p.z;
@@ -122,12 +128,19 @@ impl Cone {
             local_n = Vec3::Z;
         }
         let normal = self.to_world.normal(local_n).normalize();
-        let u = 0.5 + p.y.atan2(p.x) / (2.0 * std::f64::consts::PI as Real);
+        let uv = if uv {
+            Vec2::new(
+                0.5 + p.y.atan2(p.x) / (2.0 * std::f64::consts::PI as Real),
+                p.z,
+            )
+        } else {
+            Vec2::ZERO
+        };
         SurfacePoint {
             point: ray.at(t),
             normal,
             shading_normal: normal,
-            uv: Vec2::new(u, p.z),
+            uv,
         }
     }
 

@@ -151,12 +151,19 @@ impl Shape {
 
     /// The surface at the parameter `t` that `intersect` returned for this ray.
     pub fn surface(&self, ray: &Ray, t: Real) -> SurfacePoint {
+        self.surface_with(ray, t, true)
+    }
+
+    /// [`Shape::surface`], where `uv: false` says the texture coordinates are not needed: a
+    /// sphere or cone then leaves out its trigonometry and returns `Vec2::ZERO` (other shapes
+    /// get theirs for next to nothing and return them anyway). Everything else is the same.
+    pub fn surface_with(&self, ray: &Ray, t: Real, uv: bool) -> SurfacePoint {
         match self {
-            Shape::Sphere(s) => s.surface(ray, t),
+            Shape::Sphere(s) => s.surface_with(ray, t, uv),
             Shape::Polygon(s) => s.surface(ray, t),
             Shape::Box(s) => s.surface(ray, t),
             Shape::Triangle(s) => s.surface(ray, t),
-            Shape::Cone(s) => s.surface(ray, t),
+            Shape::Cone(s) => s.surface_with(ray, t, uv),
         }
     }
 

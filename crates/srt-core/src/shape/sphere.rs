@@ -1,5 +1,5 @@
 use super::{count_in, nearest_in, quadratic_roots, spherical_uv, InvalidShape, SurfacePoint};
-use crate::math::{Aabb, Ray, Real, Transform, Vec3};
+use crate::math::{Aabb, Ray, Real, Transform, Vec2, Vec3};
 
 /// A sphere. Under a transform that is a rotation and a uniform scale (the usual case) it is
 /// stored as a world-space centre and radius; under any other transform it becomes an
@@ -80,6 +80,10 @@ impl Sphere {
         // cancellation between two large numbers when the sphere is far away.
         let perp = f - ray.dir * (h / a);
         let disc = a * (r - perp.length()) * (r + perp.length());
+        if disc < 0.0 {
+            // A miss, as `quadratic_roots` would say: `c` (a second square root) is not needed.
+            return None;
+        }
         let c = (f.length() - r) * (f.length() + r);
         quadratic_roots(a, h, c, disc)
     }
@@ -98,6 +102,12 @@ impl Sphere {
 
     /// The surface at `t`.
     pub fn surface(&self, ray: &Ray, t: Real) -> SurfacePoint {
+        self.surface_with(ray, t, true)
+    }
+
+    /// [`Sphere::surface`], with the texture coordinates (an `atan2` and an `acos`) only when
+    /// `uv` is true; `Vec2::ZERO` otherwise.
+    pub fn surface_with(&self, ray: &Ray, t: Real, uv: bool) -> SurfacePoint {
         let point = ray.at(t);
         let (normal, local) = match &self.ellipsoid {
             None => {
@@ -113,7 +123,7 @@ impl Sphere {
             point,
             normal,
             shading_normal: normal,
-            uv: spherical_uv(local),
+            uv: if uv { spherical_uv(local) } else { Vec2::ZERO },
         }
     }
 
@@ -162,6 +172,26 @@ mod tests {
         assert_eq!(s.crossings(&inside, 0.0, INF), 1);
         let sp = s.surface(&inside, 1.0);
         assert_relative_eq!(sp.normal.x, 1.0);
+    }
+
+    #[test]
+    fn surface_without_uv_is_the_surface_less_its_uv() {
+        let plain = unit();
+        let squashed = Sphere::new(
+            &Transform::new(Mat4::from_scale(Vec3::new(1.0, 2.0, 0.5))).unwrap(),
+            Vec3::new(0.5, 0.0, 0.0),
+            1.0,
+        )
+        .unwrap();
+        for s in [plain, squashed] {
+            let ray = Ray::new(Vec3::new(0.3, 0.2, 5.0), Vec3::new(0.0, 0.0, -1.0));
+            let t = s.intersect(&ray, 0.0, INF).unwrap();
+            let (full, bare) = (s.surface(&ray, t), s.surface_with(&ray, t, false));
+            assert_ne!(full.uv, Vec2::ZERO);
+            assert_eq!(bare.uv, Vec2::ZERO);
+            assert_eq!((bare.point, bare.normal), (full.point, full.normal));
+            assert_eq!(bare.shading_normal, full.shading_normal);
+        }
     }
 
     #[test]

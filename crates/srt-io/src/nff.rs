@@ -48,9 +48,13 @@
 //! - **Any number of lights:** they are added with [`SceneSink::add_light`], not as GL's
 //!   numbered lights, so [`MAX_LIGHTS`] does not limit a file.
 //! - Surfaces are shaded from both sides (SRT always faces the normal to the viewer).
-//! - A `p` polygon of more than 16 vertices (the gears' 144-vertex faces), or one that is not
-//!   planar within SRT's tolerance, is triangulated by ear clipping (faster to trace);
-//!   `pp` polygons of more than three vertices become a fan of smooth triangles.
+//! - A `p` polygon of three vertices is made a triangle ([`SceneSink::create_triangle`]: the
+//!   watertight test the meshes use, cheaper than the polygon's; mount and tetra are all
+//!   triangles), or a polygon when the triangle test refuses it, so that a degenerate one
+//!   is told as a polygon. A `p` polygon of more than 16 vertices (the gears' 144-vertex
+//!   faces), or one that is not planar within SRT's tolerance, is triangulated by ear
+//!   clipping (faster to trace); `pp` polygons of more than three vertices become a fan of
+//!   smooth triangles.
 //! - Degenerate entities (zero radius, zero-area polygons) are skipped with a warning.
 //! - A view SRT cannot make camera rays for is an error at the value to blame, never a
 //!   refusal by the renderer after a successful load: `angle 1e-320`, `hither 1e308`, an
@@ -481,9 +485,16 @@ pub fn load_nff(
                 Err(e) => skipped(&t, tok, "cone", Some(e), &mut report),
             },
             Entity::Polygon(tok, vs) => {
-                // Large polygons become triangles: a ray then tests a few triangles found by
-                // the BVH instead of every vertex of the face.
-                let whole = (vs.len() <= LARGE_POLYGON).then(|| sink.create_polygon(vs));
+                // Triangles and large polygons become triangles: a ray then tests a few
+                // triangles found by the BVH instead of every vertex of the face.
+                let whole = (vs.len() <= LARGE_POLYGON).then(|| {
+                    if let [a, b, c] = vs[..] {
+                        sink.create_triangle([a, b, c], TriangleAttributes::default())
+                            .or_else(|_| sink.create_polygon(vs))
+                    } else {
+                        sink.create_polygon(vs)
+                    }
+                });
                 if let Some(Ok(())) = whole {
                     report.shapes += 1;
                 } else {

@@ -103,6 +103,31 @@ fn every_entity_makes_the_calls_a_user_would() {
 }
 
 #[test]
+fn a_three_vertex_polygon_is_a_flat_triangle_and_a_degenerate_one_a_polygon() {
+    // Triangles take the watertight test; a `p 3` the triangle test refuses is handed to
+    // create_polygon, which tells why (the degenerate-entity test reads that message).
+    let text = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\n\
+                p 3\n0 0 0\n1 0 0\n0 1 0\np 4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n";
+    let mut sink = Recorder::default();
+    srt_io::load_nff("t.nff", text, Default::default(), &mut sink).unwrap();
+    let shapes: Vec<&Call> = sink
+        .0
+        .iter()
+        .filter(|c| matches!(c, Call::Triangle(..) | Call::Polygon(..)))
+        .collect();
+    let (a, b, c) = (Vec3::ZERO, Vec3::X, Vec3::Y);
+    assert_eq!(shapes.len(), 2, "{shapes:?}");
+    assert_eq!(*shapes[0], Call::Triangle([a, b, c], false));
+    assert!(matches!(shapes[1], Call::Polygon(p) if p.len() == 4));
+    let degenerate = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 45\nhither 1\nresolution 8 8\n\
+                      p 3\n0 0 0\n1 0 0\n2 0 0\n";
+    let mut ctx = Context::default();
+    let report = srt_io::load_nff("d.nff", degenerate, Default::default(), &mut ctx).unwrap();
+    assert_eq!(report.shapes, 0);
+    assert_eq!(ctx.end_scene().unwrap().primitive_count(), 0);
+}
+
+#[test]
 fn the_fixture_renders() {
     let mut ctx = Context::default();
     srt_io::load_nff(

@@ -165,8 +165,13 @@ impl BoxRay {
 const BINS: usize = 12;
 /// Leaves never hold more primitives than this unless they cannot be split.
 const MAX_LEAF: usize = 8;
-/// Cost of visiting a node relative to intersecting one primitive.
-const TRAVERSAL_COST: Real = 2.0;
+/// Cost of visiting a node relative to intersecting one primitive, in the binary SAH. Chosen
+/// by measurement (callgrind, bunny 512², and the SPD scenes; same image bytes for every
+/// value): 2.0 → 1.5 took 4 % off a primary ray's instructions, 6 % off a shadow ray's and
+/// 4.5 % off a random ray's (balls 3 %), for smaller leaves: 49 → 55 bytes per triangle with
+/// the tree, and about a tenth more build time. 1.0 saved 3 % more but cost 65 bytes per
+/// triangle, over the 64 the tree is allowed.
+const TRAVERSAL_COST: Real = 1.5;
 /// The deepest a binary split sequence can get; deeper parts become leaves. Bounds the
 /// traversal stack (each node level pushes at most `WIDTH - 1` entries).
 const MAX_DEPTH: usize = 60;

@@ -51,7 +51,8 @@
 //! - A `p` polygon of three vertices is made a triangle ([`SceneSink::create_triangle`]: the
 //!   watertight test the meshes use, cheaper than the polygon's; mount and tetra are all
 //!   triangles), or a polygon when the triangle test refuses it, so that a degenerate one
-//!   is told as a polygon. A `p` polygon of more than 16 vertices (the gears' 144-vertex
+//!   is told as a polygon (the triangle's refusal stays the sink's first sticky error, as a
+//!   skipped entity's does: callers read the report's warnings, then clear it). A `p` polygon of more than 16 vertices (the gears' 144-vertex
 //!   faces), or one that is not planar within SRT's tolerance, is triangulated by ear
 //!   clipping (faster to trace); `pp` polygons of more than three vertices become a fan of
 //!   smooth triangles.

@@ -331,7 +331,14 @@ impl Scene {
     /// ambient and diffuse colours, alpha included).
     #[inline]
     pub fn material_at(&self, id: u32, uv: crate::math::Vec2) -> Material {
-        let mut m = *self.material(id);
+        self.textured(self.material(id), uv)
+    }
+
+    /// `material` (one of this scene's) with its texture applied at `uv`, as
+    /// [`Scene::material_at`] does: for a caller that has looked the material up already.
+    #[inline]
+    pub fn textured(&self, material: &Material, uv: crate::math::Vec2) -> Material {
+        let mut m = *material;
         if let Some(t) = m.texture.and_then(|t| self.parts.textures.get(t as usize)) {
             let c = t.sample(uv);
             m.diffuse *= c;

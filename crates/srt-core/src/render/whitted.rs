@@ -114,8 +114,9 @@ impl<'a> Tracer<'a> {
     fn shade(&mut self, ray: &Ray, id: u32, t: Real, depth: u32, weight: Real) -> Rgba {
         let scene = self.scene;
         // Texture coordinates only for a textured material (a sphere's costly trigonometry).
-        let sp = scene.surface_with(id, ray, t, scene.material(id).texture.is_some());
-        let textured = scene.material_at(id, sp.uv);
+        let material = scene.material(id);
+        let sp = scene.surface_with(id, ray, t, material.texture.is_some());
+        let textured = scene.textured(material, sp.uv);
         let m = &textured;
         let d = ray.dir.normalize();
         // Face the normals toward the incoming ray; remember whether we were inside.

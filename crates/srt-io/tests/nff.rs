@@ -125,6 +125,16 @@ fn a_three_vertex_polygon_is_a_flat_triangle_and_a_degenerate_one_a_polygon() {
     let report = srt_io::load_nff("d.nff", degenerate, Default::default(), &mut ctx).unwrap();
     assert_eq!(report.shapes, 0);
     assert_eq!(ctx.end_scene().unwrap().primitive_count(), 0);
+    // The polygon's reason, not the triangle test's: the fallback was taken.
+    assert_eq!(
+        report
+            .warnings
+            .iter()
+            .map(|w| w.to_string())
+            .collect::<Vec<_>>(),
+        ["d.nff:8:1: warning: degenerate polygon skipped: \
+          polygon has zero area (collinear or repeated vertices)"]
+    );
 }
 
 #[test]

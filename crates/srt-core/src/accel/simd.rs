@@ -233,8 +233,7 @@ mod tests {
     /// an entry no later, for the rays where rounding matters most: origins on a box's faces,
     /// edges and corners and just inside or outside them, rays along a face, axis-parallel
     /// rays, rays that graze an edge or a corner, and boxes far from the origin of the
-    /// coordinates (where an f32 origin is off by
-    /// far more than the distance to the face).
+    /// coordinates (where an f32 origin is off by far more than the distance to the face).
     #[test]
     fn f32_test_never_misses_what_the_real_test_hits() {
         let mut rng = Rng(0x2545_F491_4F6C_DD1D);

@@ -361,10 +361,14 @@ impl Image {
     }
 }
 
-/// Clamps to [0, 1] and rounds to 8 bits.
+/// Clamps to [0, 1] and rounds to 8 bits: `(v · 255).round()`, halves away from zero, and 0
+/// for NaN. Computed as the truncation of `v · 255 + 0.5` in `f64`, where the sum of an `f32`
+/// in [0, 255] and 0.5 is exact (at most 32 significant bits) or, below 0.5, stays below 1:
+/// the same bytes as `f32::round`, which on x86_64 without SSE4.1 is a call into libm (2.6 %
+/// of a whole render of tetra in callgrind).
 #[inline]
 pub fn quantize(v: f32) -> u8 {
-    (v.clamp(0.0, 1.0) * 255.0).round() as u8
+    (f64::from(v.clamp(0.0, 1.0) * 255.0) + 0.5) as u8
 }
 
 /// The sRGB transfer function of a linear value.
@@ -504,7 +508,37 @@ mod tests {
         assert_eq!(quantize(-1.0), 0);
         assert_eq!(quantize(2.0), 255);
         assert_eq!(quantize(0.5), 128);
+        assert_eq!(quantize(f32::NAN), 0);
         assert!((srgb_encode(0.5) - 0.7354).abs() < 1e-3);
+    }
+
+    /// `quantize` is `(v · 255).round()` (halves away from zero): on the values next to every
+    /// rounding boundary `(k + 0.5) / 255`, on every 997th `f32` in [0, 1] and on the values
+    /// whose product is just below 0.5, where adding 0.5 in `f32` would round up to 1.
+    #[test]
+    fn quantize_rounds_as_f32_round_does() {
+        let reference = |v: f32| (v.clamp(0.0, 1.0) * 255.0).round() as u8;
+        let mut values = Vec::new();
+        for k in 0..256 {
+            let b = (k as f32 + 0.5) / 255.0;
+            let mut up = b;
+            let mut down = b;
+            for _ in 0..64 {
+                values.extend([up, down]);
+                up = up.next_up();
+                down = down.next_down();
+            }
+        }
+        values.extend((0..=1.0f32.to_bits()).step_by(997).map(f32::from_bits));
+        let below_half = 0.5f32.next_down() / 255.0;
+        let mut v = below_half;
+        for _ in 0..64 {
+            values.extend([v, v.next_up()]);
+            v = v.next_down();
+        }
+        for v in values {
+            assert_eq!(quantize(v), reference(v), "{v:e} ({:#x})", v.to_bits());
+        }
     }
 
     #[test]

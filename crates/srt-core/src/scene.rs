@@ -20,7 +20,7 @@
 //! assert_eq!(scene.intersect(&ray, 0.0, Real::INFINITY), Some((0, 2.0)));
 //! ```
 
-use crate::accel::{list, Bvh, Visit};
+use crate::accel::{list, Bvh, Corners4, Nearest, TestCost, Triangles4, Visit};
 use crate::camera::Camera;
 use crate::light::Light;
 use crate::material::Material;
@@ -151,6 +151,9 @@ impl std::error::Error for SceneError {}
 pub struct Scene {
     parts: SceneParts,
     bvh: Bvh,
+    /// Whether queries test triangles four at a time (see [`Scene::intersect`]): where the
+    /// CPU can and the scene has triangles.
+    triangles4: Option<Triangles4>,
 }
 
 /// The bytes a scene's geometry takes, for statistics.
@@ -223,14 +226,22 @@ impl Scene {
         } else {
             bounds.extend((0..triangles as u32).map(|t| meshes.bounds(t)));
         }
+        let has_triangles =
+            triangles > 0 || parts.shapes.iter().any(|s| matches!(s, Shape::Triangle(_)));
+        // Triangles cost the SAH what they cost four at a time, on every CPU (the tree, and
+        // so the order shadows through glass multiply in, does not depend on the CPU).
         let bvh = if parts.shapes.is_empty() {
-            Bvh::build(&bounds)
+            Bvh::build_in_fours(&bounds)
         } else {
-            let mut costs: Vec<Real> = parts.shapes.iter().map(test_cost).collect();
-            costs.resize(bounds.len(), 1.0);
+            let mut costs: Vec<TestCost> = parts.shapes.iter().map(test_cost).collect();
+            costs.resize(bounds.len(), TestCost::InFours);
             Bvh::build_with_costs(&bounds, &costs)
         };
-        Ok(Self { parts, bvh })
+        Ok(Self {
+            parts,
+            bvh,
+            triangles4: has_triangles.then(Triangles4::detect).flatten(),
+        })
     }
 
     /// The parts the scene was made of.
@@ -383,13 +394,128 @@ impl Scene {
     }
 
     /// Closest hit through the BVH: the primitive id (see the module docs: a shape, or a
-    /// mesh triangle after the shapes) and `t` in `(t_min, t_max)`.
+    /// mesh triangle after the shapes) and `t` in `(t_min, t_max)`. Where the CPU has AVX, a
+    /// leaf's triangles (of meshes and standalone) are tested four at a time, with the same
+    /// arithmetic as one at a time, so the same hits at the same bits.
     #[inline]
     pub fn intersect(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(u32, Real)> {
         let tri = LazyTriRay::default();
-        self.bvh.closest(ray, t_min, t_max, |i, limit| {
-            self.hit(i, ray, &tri, t_min, limit)
-        })
+        match self.triangles4 {
+            Some(simd) => self
+                .bvh
+                .closest_by_leaf(ray, t_min, t_max, |leaf, nearest| {
+                    self.closest_in_leaf(simd, leaf, ray, &tri, t_min, nearest)
+                }),
+            None => self.bvh.closest(ray, t_min, t_max, |i, limit| {
+                self.hit(i, ray, &tri, t_min, limit)
+            }),
+        }
+    }
+
+    /// One leaf of [`Scene::intersect`].
+    #[inline(always)]
+    fn closest_in_leaf(
+        &self,
+        simd: Triangles4,
+        leaf: &[u32],
+        ray: &Ray,
+        tri: &LazyTriRay,
+        t_min: Real,
+        nearest: &mut Nearest,
+    ) {
+        self.in_fours(
+            simd,
+            leaf,
+            ray,
+            tri,
+            t_min,
+            nearest,
+            |nearest| nearest.reach(),
+            |nearest, i| {
+                if let Some(t) = self.hit(i, ray, tri, t_min, nearest.reach()) {
+                    nearest.offer(i, t);
+                }
+                Visit::Continue
+            },
+            |nearest, i, t| {
+                nearest.offer(i, t);
+                Visit::Continue
+            },
+        );
+    }
+
+    /// Tests the primitives of a BVH leaf in their order, runs of triangles (of meshes and
+    /// standalone) four at a time: `alone(state, i)` tests primitive `i` by itself (every
+    /// shape but a triangle, and a triangle with no other next to it), and a group of four
+    /// is tested below `reach(state)` (the last group of a run filled up with copies of its
+    /// last triangle, whose lanes are ignored) and `hit(state, i, t)` told each hit, in
+    /// order. Stops when either says stop, and says so.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn in_fours<S>(
+        &self,
+        simd: Triangles4,
+        leaf: &[u32],
+        ray: &Ray,
+        tri: &LazyTriRay,
+        t_min: Real,
+        state: &mut S,
+        reach: impl Fn(&S) -> Real,
+        mut alone: impl FnMut(&mut S, u32) -> Visit,
+        mut hit: impl FnMut(&mut S, u32, Real) -> Visit,
+    ) -> Visit {
+        static NOWHERE: Vec3 = Vec3::ZERO;
+        let shapes = self.parts.shapes.len();
+        let mut group: Corners4 = [[&NOWHERE; 4]; 3];
+        let mut ids = [0u32; 4];
+        let mut n = 0;
+        // Tests the `n` triangles gathered in `group` and `ids`; returns on a stop.
+        macro_rules! flush {
+            () => {
+                if n == 1 {
+                    if alone(state, ids[0]) == Visit::Stop {
+                        return Visit::Stop;
+                    }
+                } else if n > 1 {
+                    for c in 0..3 {
+                        for j in n..4 {
+                            group[c][j] = group[c][n - 1];
+                        }
+                    }
+                    let (mask, t) = simd.hit(&group, tri.get(ray), t_min, reach(state));
+                    for j in 0..n {
+                        if mask & (1 << j) != 0 && hit(state, ids[j], t[j]) == Visit::Stop {
+                            return Visit::Stop;
+                        }
+                    }
+                }
+            };
+        }
+        for &i in leaf {
+            let corners = match self.parts.shapes.get(i as usize) {
+                None => self.parts.meshes.corners(i - shapes as u32),
+                Some(Shape::Triangle(t)) => t.corners(),
+                Some(_) => {
+                    flush!();
+                    n = 0;
+                    if alone(state, i) == Visit::Stop {
+                        return Visit::Stop;
+                    }
+                    continue;
+                }
+            };
+            for c in 0..3 {
+                group[c][n] = corners[c];
+            }
+            ids[n] = i;
+            n += 1;
+            if n == 4 {
+                flush!();
+                n = 0;
+            }
+        }
+        flush!();
+        Visit::Continue
     }
 
     /// Closest hit by testing every primitive: the reference the BVH is tested against.
@@ -408,9 +534,24 @@ impl Scene {
     pub fn transmittance(&self, ray: &Ray, t_min: Real, t_max: Real) -> Vec3 {
         let mut factor = Vec3::ONE;
         let tri = LazyTriRay::default();
-        self.bvh.visit_ordered(ray, t_min, t_max, |i| {
-            self.pass(i, ray, &tri, t_min, t_max, &mut factor)
-        });
+        match self.triangles4 {
+            Some(simd) => self.bvh.visit_ordered_by_leaf(ray, t_min, t_max, |leaf| {
+                self.in_fours(
+                    simd,
+                    leaf,
+                    ray,
+                    &tri,
+                    t_min,
+                    &mut factor,
+                    |_| t_max,
+                    |factor, i| self.pass(i, ray, &tri, t_min, t_max, factor),
+                    |factor, i, _| self.absorb(i, 1, factor),
+                )
+            }),
+            None => self.bvh.visit_ordered(ray, t_min, t_max, |i| {
+                self.pass(i, ray, &tri, t_min, t_max, &mut factor)
+            }),
+        };
         factor
     }
 
@@ -428,13 +569,29 @@ impl Scene {
     /// the BVH walks nearest child first and stops at the first hit it meets.
     pub fn occluded(&self, ray: &Ray, t_min: Real, t_max: Real) -> bool {
         let tri = LazyTriRay::default();
-        self.bvh.visit_ordered(ray, t_min, t_max, |i| {
+        let blocks = |i: u32| {
             if self.hit(i, ray, &tri, t_min, t_max).is_some() {
                 Visit::Stop
             } else {
                 Visit::Continue
             }
-        })
+        };
+        match self.triangles4 {
+            Some(simd) => self.bvh.visit_ordered_by_leaf(ray, t_min, t_max, |leaf| {
+                self.in_fours(
+                    simd,
+                    leaf,
+                    ray,
+                    &tri,
+                    t_min,
+                    &mut (),
+                    |_| t_max,
+                    |_, i| blocks(i),
+                    |_, _, _| Visit::Stop,
+                )
+            }),
+            None => self.bvh.visit_ordered(ray, t_min, t_max, blocks),
+        }
     }
 
     /// One primitive of a shadow ray's walk: its crossings first (most primitives the walk
@@ -452,10 +609,16 @@ impl Scene {
         t_max: Real,
         factor: &mut Vec3,
     ) -> Visit {
-        let n = self.crossings(i, ray, tri, t_min, t_max);
-        if n == 0 {
-            return Visit::Continue;
+        match self.crossings(i, ray, tri, t_min, t_max) {
+            0 => Visit::Continue,
+            n => self.absorb(i, n, factor),
         }
+    }
+
+    /// The second half of [`Scene::pass`]: primitive `i` crosses the shadow ray `n` times
+    /// (`n` > 0).
+    #[inline]
+    fn absorb(&self, i: u32, n: u32, factor: &mut Vec3) -> Visit {
         let m = self.material(i);
         let t = m.transmission_weight().min(Vec3::ONE);
         if m.transmission <= 0.0 || t == Vec3::ZERO {
@@ -486,15 +649,16 @@ impl LazyTriRay {
 }
 
 /// What testing a shape costs relative to a (mesh) triangle, for the BVH's SAH
-/// ([`Bvh::build_with_costs`]): a polygon walks its vertices after a plane test, a box and a
+/// ([`Bvh::build_with_costs`]): a triangle is tested four at a time with its leaf's other
+/// triangles (as a mesh's are), a polygon walks its vertices after a plane test, a box and a
 /// cone transform the ray first. Rough figures from callgrind counts of the tests, so that
 /// dear shapes end in smaller leaves; they change only how the tree is cut, never a result.
-fn test_cost(shape: &Shape) -> Real {
+fn test_cost(shape: &Shape) -> TestCost {
     match shape {
-        Shape::Sphere(_) => 1.0,
-        Shape::Triangle(_) => 1.5,
-        Shape::Polygon(p) => 1.0 + 0.5 * p.vertices().len() as Real,
-        Shape::Box(_) | Shape::Cone(_) => 2.0,
+        Shape::Sphere(_) => TestCost::Alone(1.0),
+        Shape::Triangle(_) => TestCost::InFours,
+        Shape::Polygon(p) => TestCost::Alone(1.0 + 0.5 * p.vertices().len() as Real),
+        Shape::Box(_) | Shape::Cone(_) => TestCost::Alone(2.0),
     }
 }
 
@@ -561,6 +725,106 @@ mod tests {
         assert!(
             (1..8).contains(&tests),
             "{tests} tests: the BVH skips far spheres"
+        );
+    }
+
+    /// The four-at-a-time queries answer what the one-at-a-time ones do, bit for bit
+    /// (transmittance too: the factors are multiplied in the same order): standalone and
+    /// mesh triangles, some coincident (ties), some glass, beside spheres in the same leaves.
+    #[test]
+    fn queries_in_fours_equal_queries_one_at_a_time() {
+        use crate::shape::{Triangle, TriangleAttributes};
+        let mut parts = SceneParts::default();
+        let glass = parts.add_material(Material {
+            transmission: 0.7,
+            filter: Vec3::new(1.0, 0.8, 0.6),
+            ..Material::default()
+        });
+        let tinted = parts.add_material(Material {
+            transmission: 0.9,
+            filter: Vec3::new(0.3, 0.9, 0.7),
+            ..Material::default()
+        });
+        let opaque = parts.add_material(Material::default());
+        let mut d = MeshData::default();
+        let n = 12u32;
+        for y in 0..=n {
+            for x in 0..=n {
+                let (fx, fy) = (x as Real, y as Real);
+                d.positions
+                    .push(Vec3::new(fx, fy, (fx * 1.3).sin() * (fy * 0.7).cos()));
+            }
+        }
+        for y in 0..n {
+            for x in 0..n {
+                let i = y * (n + 1) + x;
+                d.triangles.push([i, i + 1, i + n + 2]);
+                d.triangles.push([i, i + n + 2, i + n + 1]);
+            }
+        }
+        parts.add_mesh(&Transform::IDENTITY, &d, glass).unwrap();
+        // The same mesh again, above (glass above glass), and its first triangles once more
+        // as standalone triangles (coincident: ties) and some spheres among them.
+        let up = Transform::new(crate::math::Mat4::from_translation(Vec3::Z * 1.5)).unwrap();
+        parts.add_mesh(&up, &d, tinted).unwrap();
+        for (k, t) in d.triangles.iter().take(40).enumerate() {
+            let p = t.map(|i| d.positions[i as usize]);
+            let tri = Triangle::new(&Transform::IDENTITY, p, TriangleAttributes::default());
+            let m = [glass, tinted, opaque][k % 3];
+            parts.add_shape(Shape::Triangle(tri.unwrap()), m);
+            if k % 5 == 0 {
+                let s = Sphere::new(&Transform::IDENTITY, p[0] + Vec3::Z * 0.2, 0.3).unwrap();
+                parts.add_shape(Shape::Sphere(s), glass);
+            }
+        }
+        let mut scene = Scene::new(parts).unwrap();
+        let Some(simd) = scene.triangles4 else {
+            eprintln!("skipped: this CPU tests triangles one at a time only");
+            return;
+        };
+        let mut seed = 0x1234_5678_9ABC_DEF1u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as Real / (1u64 << 53) as Real
+        };
+        let (mut hits, mut shadowed) = (0, 0);
+        for k in 0..4000 {
+            let o = Vec3::new(next() * 14.0 - 1.0, next() * 14.0 - 1.0, 4.0 + next() * 4.0);
+            let aim = if k % 2 == 0 {
+                // A vertex: through shared corners and edges.
+                let i = (next() * d.positions.len() as Real) as usize;
+                d.positions[i.min(d.positions.len() - 1)]
+            } else {
+                Vec3::new(next() * 12.0, next() * 12.0, next() * 2.0 - 1.0)
+            };
+            let ray = Ray::new(o, (aim - o).normalize());
+            let t_max = (aim - o).length() * if k % 3 == 0 { 1.5 } else { 0.999 };
+            scene.triangles4 = Some(simd);
+            let a = (
+                scene.intersect(&ray, 0.0, Real::INFINITY),
+                scene.occluded(&ray, 0.0, t_max),
+                scene.transmittance(&ray, 0.0, t_max),
+            );
+            scene.triangles4 = None;
+            let b = (
+                scene.intersect(&ray, 0.0, Real::INFINITY),
+                scene.occluded(&ray, 0.0, t_max),
+                scene.transmittance(&ray, 0.0, t_max),
+            );
+            assert_eq!(a.0, b.0, "closest hit of {ray:?}");
+            assert_eq!(a.1, b.1, "occlusion of {ray:?}");
+            assert_eq!(
+                a.2.to_array().map(Real::to_bits),
+                b.2.to_array().map(Real::to_bits)
+            );
+            hits += usize::from(a.0.is_some());
+            shadowed += usize::from(a.2 != Vec3::ONE && a.2 != Vec3::ZERO);
+        }
+        assert!(
+            hits > 2000 && shadowed > 500,
+            "{hits} hits, {shadowed} through glass"
         );
     }
 }

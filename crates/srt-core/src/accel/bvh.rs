@@ -14,7 +14,8 @@ use rayon::prelude::*;
 /// parameters widened (see `simd`), so a ray that the exact test would let through is never
 /// lost, whatever the precision of [`Real`]. A child is either
 /// another node or a leaf: a range `indices[first..first + count]` of primitives handed to the
-/// intersector one after the other.
+/// intersector at once ([`Bvh::closest_by_leaf`], [`Bvh::visit_ordered_by_leaf`]) or one
+/// after the other.
 ///
 /// Building is O(n log n) and parallel: every node splits its primitives by binned SAH into two
 /// parts and goes on splitting the part with the largest box until it has four children; the
@@ -172,6 +173,8 @@ const MAX_LEAF: usize = 8;
 /// the tree, and about a tenth more build time. 1.0 saved 3 % more but cost 65 bytes per
 /// triangle, over the 64 the tree is allowed.
 const TRAVERSAL_COST: Real = 1.5;
+/// What testing four triangles at once costs, in single tests (see [`grouped`]).
+const GROUP_COST: Real = 3.0;
 /// The deepest a binary split sequence can get; deeper parts become leaves. Bounds the
 /// traversal stack (each node level pushes at most `WIDTH - 1` entries).
 const MAX_DEPTH: usize = 60;
@@ -202,8 +205,46 @@ struct Part {
 struct Builder<'a> {
     bounds: &'a [Aabb],
     centroids: &'a [Vec3],
-    /// The cost of testing each primitive, relative to a triangle; `None`: all 1.
-    costs: Option<&'a [Real]>,
+    costs: Costs<'a>,
+}
+
+/// What testing a primitive costs, for the SAH of [`Bvh::build_with_costs`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum TestCost {
+    /// Tested by itself, at this cost relative to one triangle test (a cost that is not a
+    /// positive finite number counts as 1).
+    Alone(Real),
+    /// Tested four at a time with the other such primitives of its leaf (triangles: see
+    /// `Scene::intersect`), [`GROUP_COST`] single tests per group of four.
+    InFours,
+}
+
+/// The costs of a build: the same for every primitive, or one each.
+#[derive(Clone, Copy)]
+enum Costs<'a> {
+    /// Every primitive costs this.
+    All(TestCost),
+    /// Primitive `i` costs `costs[i]` (and 1 where the slice is too short).
+    Each(&'a [TestCost]),
+}
+
+impl Costs<'_> {
+    /// Primitive `i`'s cost: (its single-test cost, 0) or (0, 1 primitive tested in fours).
+    #[inline]
+    fn of(&self, i: u32) -> (Real, usize) {
+        let c = match self {
+            Costs::All(c) => *c,
+            Costs::Each(costs) => costs
+                .get(i as usize)
+                .copied()
+                .unwrap_or(TestCost::Alone(1.0)),
+        };
+        match c {
+            TestCost::Alone(c) if c > 0.0 && c.is_finite() => (c, 0),
+            TestCost::Alone(_) => (1.0, 0),
+            TestCost::InFours => (0.0, 1),
+        }
+    }
 }
 
 impl Builder<'_> {
@@ -329,32 +370,26 @@ impl Bvh {
     /// [`Aabb::padded`] boxes, so the slab test never loses a touching ray. Every primitive
     /// costs the same to test ([`Bvh::build_with_costs`] with all costs 1).
     pub fn build(bounds: &[Aabb]) -> Self {
-        Self::build_in(bounds, None)
+        Self::build_in(bounds, Costs::All(TestCost::Alone(1.0)))
     }
 
-    /// [`Bvh::build`] where testing primitive `i` costs `costs[i]` (relative to a triangle,
-    /// 1): the SAH weighs a leaf by the sum of its primitives' costs instead of their count,
-    /// so dear primitives (polygons, quadrics) end in smaller leaves. All costs 1 build the
-    /// very tree [`Bvh::build`] builds. A cost that is missing (`costs` shorter than
-    /// `bounds`) or not a positive finite number counts as 1.
-    pub fn build_with_costs(bounds: &[Aabb], costs: &[Real]) -> Self {
-        if costs.len() == bounds.len() && costs.iter().all(|&c| c > 0.0 && c.is_finite()) {
-            Self::build_in(bounds, Some(costs))
-        } else {
-            let fixed: Vec<Real> = (0..bounds.len())
-                .map(|i| {
-                    costs
-                        .get(i)
-                        .copied()
-                        .filter(|&c| c > 0.0 && c.is_finite())
-                        .unwrap_or(1.0)
-                })
-                .collect();
-            Self::build_in(bounds, Some(&fixed))
-        }
+    /// [`Bvh::build`] where testing primitive `i` costs `costs[i]`: the SAH weighs a leaf
+    /// by the sum of its primitives' single-test costs plus [`GROUP_COST`] per (started)
+    /// group of four of its [`TestCost::InFours`] primitives, instead of by its count, so
+    /// dear primitives (polygons, quadrics) end in smaller leaves and triangles in leaves of
+    /// about four. All costs `Alone(1.0)` build the very tree [`Bvh::build`] builds. A
+    /// primitive beyond the end of `costs` costs `Alone(1.0)`.
+    pub fn build_with_costs(bounds: &[Aabb], costs: &[TestCost]) -> Self {
+        Self::build_in(bounds, Costs::Each(costs))
     }
 
-    fn build_in(bounds: &[Aabb], costs: Option<&[Real]>) -> Self {
+    /// [`Bvh::build_with_costs`] where every primitive is [`TestCost::InFours`] (a scene
+    /// of triangles only).
+    pub fn build_in_fours(bounds: &[Aabb]) -> Self {
+        Self::build_in(bounds, Costs::All(TestCost::InFours))
+    }
+
+    fn build_in(bounds: &[Aabb], costs: Costs) -> Self {
         let mut indices: Vec<u32> = (0..bounds.len() as u32)
             .filter(|&i| {
                 let b = &bounds[i as usize];
@@ -452,26 +487,49 @@ impl Bvh {
         ray: &Ray,
         t_min: Real,
         t_max: Real,
-        hit: impl FnMut(u32, Real) -> Option<Real>,
+        mut hit: impl FnMut(u32, Real) -> Option<Real>,
+    ) -> Option<(u32, Real)> {
+        self.closest_by_leaf(ray, t_min, t_max, |leaf, nearest| {
+            for &i in leaf {
+                if let Some(t) = hit(i, nearest.reach()) {
+                    nearest.offer(i, t);
+                }
+            }
+        })
+    }
+
+    /// [`Bvh::closest`] a leaf at a time: `leaf(ids, nearest)` tests the primitives `ids` (in
+    /// any order, several at once if it likes) below [`Nearest::reach`] and hands each hit to
+    /// [`Nearest::offer`]. The answer is the same whatever the order: the hit of lowest `t`,
+    /// and of those the lowest primitive index.
+    #[inline]
+    pub fn closest_by_leaf(
+        &self,
+        ray: &Ray,
+        t_min: Real,
+        t_max: Real,
+        leaf: impl FnMut(&[u32], &mut Nearest),
     ) -> Option<(u32, Real)> {
         if self.nodes.is_empty() {
             return None;
         }
-        self.closest_in(ray, t_min, t_max, hit)
+        self.closest_in(ray, t_min, t_max, leaf)
     }
 
-    /// The walk of [`Bvh::closest`].
+    /// The walk of [`Bvh::closest_by_leaf`].
     #[inline]
     fn closest_in(
         &self,
         ray: &Ray,
         t_min: Real,
         t_max: Real,
-        mut hit: impl FnMut(u32, Real) -> Option<Real>,
+        mut leaf: impl FnMut(&[u32], &mut Nearest),
     ) -> Option<(u32, Real)> {
         let r = BoxRay::new(ray);
-        let mut best: Option<(u32, Real)> = None;
-        let mut limit = t_max;
+        let mut nearest = Nearest {
+            best: None,
+            limit: t_max,
+        };
         // The limits as the f32 box test wants them: rounded outward.
         let t_low = below(t_min);
         let mut limit_high = above(t_max);
@@ -495,27 +553,16 @@ impl Bvh {
                 }
             } else {
                 let first = cur.0 as usize;
-                for &i in &self.indices[first..first + cur.1 as usize] {
-                    // Once there is a hit, ask for hits at `limit` too (the shapes' interval
-                    // is open), so that a tie goes to the lower id, as in the list.
-                    let reach = if best.is_some() {
-                        limit.next_up()
-                    } else {
-                        limit
-                    };
-                    if let Some(t) = hit(i, reach) {
-                        if t < limit || (t == limit && best.is_some_and(|b| i < b.0)) {
-                            limit = t;
-                            limit_high = above(t);
-                            best = Some((i, t));
-                        }
-                    }
+                let before = nearest.limit;
+                leaf(&self.indices[first..first + cur.1 as usize], &mut nearest);
+                if nearest.limit != before {
+                    limit_high = above(nearest.limit);
                 }
             }
             // Next: the nearest pushed entry that still starts before the limit.
             loop {
                 let Some((link, count, t)) = stack.pop() else {
-                    return best;
+                    return nearest.best;
                 };
                 if t <= limit_high {
                     cur = (link, count);
@@ -590,15 +637,36 @@ impl Bvh {
         ray: &Ray,
         t_min: Real,
         t_max: Real,
-        visit: impl FnMut(u32) -> Visit,
+        mut visit: impl FnMut(u32) -> Visit,
+    ) -> bool {
+        self.visit_ordered_by_leaf(ray, t_min, t_max, |leaf| {
+            for &i in leaf {
+                if visit(i) == Visit::Stop {
+                    return Visit::Stop;
+                }
+            }
+            Visit::Continue
+        })
+    }
+
+    /// [`Bvh::visit_ordered`] a leaf at a time: `leaf(ids)` sees the primitives of each leaf
+    /// the walk reaches (in the order `visit_ordered` would hand them over one by one) and
+    /// says whether to go on.
+    #[inline]
+    pub fn visit_ordered_by_leaf(
+        &self,
+        ray: &Ray,
+        t_min: Real,
+        t_max: Real,
+        leaf: impl FnMut(&[u32]) -> Visit,
     ) -> bool {
         if self.nodes.is_empty() {
             return false;
         }
-        self.visit_ordered_in(ray, t_min, t_max, visit)
+        self.visit_ordered_in(ray, t_min, t_max, leaf)
     }
 
-    /// The walk of [`Bvh::visit_ordered`].
+    /// The walk of [`Bvh::visit_ordered_by_leaf`].
     /// No entry on the stack is ever skipped: a child is pushed only when its entry is at
     /// most `t_max`, which stays the limit.
     #[inline]
@@ -607,7 +675,7 @@ impl Bvh {
         ray: &Ray,
         t_min: Real,
         t_max: Real,
-        mut visit: impl FnMut(u32) -> Visit,
+        mut leaf: impl FnMut(&[u32]) -> Visit,
     ) -> bool {
         let r = BoxRay::new(ray);
         let (t_low, t_high) = (below(t_min), above(t_max));
@@ -631,10 +699,8 @@ impl Bvh {
                 }
             } else {
                 let first = cur.0 as usize;
-                for &i in &self.indices[first..first + cur.1 as usize] {
-                    if visit(i) == Visit::Stop {
-                        return true;
-                    }
+                if leaf(&self.indices[first..first + cur.1 as usize]) == Visit::Stop {
+                    return true;
                 }
             }
             let Some(next) = stack.pop() else {
@@ -647,6 +713,38 @@ impl Bvh {
     #[cfg(test)]
     pub(crate) fn nodes(&self) -> &[Node] {
         &self.nodes
+    }
+}
+
+/// The nearest hit a [`Bvh::closest_by_leaf`] query has found so far.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Nearest {
+    best: Option<(u32, Real)>,
+    limit: Real,
+}
+
+impl Nearest {
+    /// The bound to test primitives below: the query's `t_max` until a hit is found, then
+    /// just above the nearest hit (the shapes' interval is open), so that a hit at the same
+    /// `t` is seen and can win by a lower index, as in the list.
+    #[inline(always)]
+    pub fn reach(&self) -> Real {
+        if self.best.is_some() {
+            self.limit.next_up()
+        } else {
+            self.limit
+        }
+    }
+
+    /// Offers primitive `i`'s hit at `t`, found below [`Nearest::reach`] (at the time of
+    /// the test or earlier in the leaf): kept when nearer than the nearest so far, or as
+    /// near with a lower index.
+    #[inline(always)]
+    pub fn offer(&mut self, i: u32, t: Real) {
+        if t < self.limit || (t == self.limit && self.best.is_some_and(|b| i < b.0)) {
+            self.limit = t;
+            self.best = Some((i, t));
+        }
     }
 }
 
@@ -685,16 +783,22 @@ fn rank(order: u32, j: usize) -> usize {
     ((order >> (8 * j)) & 3) as usize
 }
 
+/// The SAH cost of testing in one leaf primitives of summed single-test cost `alone` and
+/// `fours` primitives tested four at a time: [`GROUP_COST`] per started group of four.
+#[inline]
+fn leaf_cost((alone, fours): (Real, usize)) -> Real {
+    alone + fours.div_ceil(4) as Real * GROUP_COST
+}
+
 /// Chooses a split of `prims` by binned SAH and partitions them in place. Returns the size of
 /// the left part, or `None` when a leaf is cheaper (and small enough).
 fn split(
     prims: &mut [u32],
     bounds: &[Aabb],
     centroids: &[Vec3],
-    costs: Option<&[Real]>,
+    costs: Costs,
     node_bounds: &Aabb,
 ) -> Option<usize> {
-    let cost_of = |i: u32| costs.map_or(1.0, |c| c[i as usize]);
     let centroid_bounds = prims
         .iter()
         .fold(Aabb::EMPTY, |b, &i| b.include(centroids[i as usize]));
@@ -708,44 +812,45 @@ fn split(
     let bin_of = |i: u32| (((centroids[i as usize][axis] - lo) * scale) as usize).min(BINS - 1);
     let mut bin_bounds = [Aabb::EMPTY; BINS];
     let mut bin_count = [0usize; BINS];
-    // The summed test costs of each bin (with all costs 1, the counts: the same numbers).
-    let mut bin_cost = [0.0 as Real; BINS];
-    let mut leaf_cost = 0.0 as Real;
+    // The summed single-test costs of each bin (with all costs 1, the counts) and how many
+    // of its primitives are tested in fours.
+    let mut bin_cost = [(0.0 as Real, 0usize); BINS];
+    let mut leaf = (0.0 as Real, 0usize);
     for &i in prims.iter() {
         let b = bin_of(i);
         bin_bounds[b] = bin_bounds[b].union(bounds[i as usize]);
         bin_count[b] += 1;
-        let c = cost_of(i);
-        bin_cost[b] += c;
-        leaf_cost += c;
+        let (c, fours) = costs.of(i);
+        bin_cost[b] = (bin_cost[b].0 + c, bin_cost[b].1 + fours);
+        leaf = (leaf.0 + c, leaf.1 + fours);
     }
     // Sweep from the right to get the area, count and cost of every right part.
     let mut right_area = [0.0; BINS];
     let mut right_count = [0usize; BINS];
     let mut right_cost = [0.0 as Real; BINS];
-    let (mut acc, mut n, mut c) = (Aabb::EMPTY, 0, 0.0 as Real);
+    let (mut acc, mut n, mut c) = (Aabb::EMPTY, 0, (0.0 as Real, 0usize));
     for b in (1..BINS).rev() {
         acc = acc.union(bin_bounds[b]);
         n += bin_count[b];
-        c += bin_cost[b];
+        c = (c.0 + bin_cost[b].0, c.1 + bin_cost[b].1);
         right_area[b] = acc.half_area();
         right_count[b] = n;
-        right_cost[b] = c;
+        right_cost[b] = leaf_cost(c);
     }
-    let (mut acc, mut n, mut c) = (Aabb::EMPTY, 0, 0.0 as Real);
+    let (mut acc, mut n, mut c) = (Aabb::EMPTY, 0, (0.0 as Real, 0usize));
     let mut best = (Real::INFINITY, 0usize);
     for b in 0..BINS - 1 {
         acc = acc.union(bin_bounds[b]);
         n += bin_count[b];
-        c += bin_cost[b];
-        let cost = acc.half_area() * c + right_area[b + 1] * right_cost[b + 1];
+        c = (c.0 + bin_cost[b].0, c.1 + bin_cost[b].1);
+        let cost = acc.half_area() * leaf_cost(c) + right_area[b + 1] * right_cost[b + 1];
         if n > 0 && right_count[b + 1] > 0 && cost < best.0 {
             best = (cost, b);
         }
     }
     let parent_area = node_bounds.half_area().max(Real::MIN_POSITIVE);
     let split_cost = TRAVERSAL_COST + best.0 / parent_area;
-    if best.0.is_infinite() || (split_cost >= leaf_cost && prims.len() <= MAX_LEAF) {
+    if best.0.is_infinite() || (split_cost >= leaf_cost(leaf) && prims.len() <= MAX_LEAF) {
         return None;
     }
     // Partition: bins 0..=best.1 go left.
@@ -902,13 +1007,14 @@ mod tests {
     fn unit_costs_build_the_same_tree_and_dear_primitives_smaller_leaves() {
         let boxes = grid_boxes(3000);
         let plain = Bvh::build(&boxes);
-        let unit = Bvh::build_with_costs(&boxes, &vec![1.0; boxes.len()]);
+        let unit = Bvh::build_with_costs(&boxes, &vec![TestCost::Alone(1.0); boxes.len()]);
         assert_eq!(plain.nodes, unit.nodes);
         assert_eq!(plain.indices, unit.indices);
-        // Bad costs count as 1.
-        let bad = Bvh::build_with_costs(&boxes, &[Real::NAN, -1.0]);
+        // Bad or missing costs count as 1.
+        let bad =
+            Bvh::build_with_costs(&boxes, &[TestCost::Alone(Real::NAN), TestCost::Alone(-1.0)]);
         assert_eq!(plain.nodes, bad.nodes);
-        let dear = Bvh::build_with_costs(&boxes, &vec![6.0; boxes.len()]);
+        let dear = Bvh::build_with_costs(&boxes, &vec![TestCost::Alone(6.0); boxes.len()]);
         let mean_leaf = |b: &Bvh| boxes.len() as Real / leaves(b).len() as Real;
         assert!(
             mean_leaf(&dear) < mean_leaf(&plain),
@@ -916,6 +1022,26 @@ mod tests {
             mean_leaf(&dear),
             mean_leaf(&plain)
         );
+    }
+
+    /// Primitives tested in fours cost a leaf per started group of four, so they end in
+    /// bigger leaves than primitives tested alone, never over [`MAX_LEAF`] (the grid can be
+    /// cut anywhere); `build_in_fours` is `build_with_costs` with every cost `InFours`.
+    #[test]
+    fn primitives_tested_in_fours_share_leaves() {
+        let boxes = grid_boxes(3000);
+        let alone = Bvh::build(&boxes);
+        let fours = Bvh::build_in_fours(&boxes);
+        let each = Bvh::build_with_costs(&boxes, &vec![TestCost::InFours; boxes.len()]);
+        assert_eq!(fours.nodes, each.nodes);
+        assert_eq!(fours.indices, each.indices);
+        let sizes = |b: &Bvh| leaves(b).iter().map(|l| l.2).collect::<Vec<_>>();
+        let mean = |v: &[usize]| v.iter().sum::<usize>() as Real / v.len() as Real;
+        let (a, f) = (sizes(&alone), sizes(&fours));
+        assert!(mean(&f) > mean(&a) + 0.5, "{} vs {}", mean(&f), mean(&a));
+        assert!(f.iter().all(|&n| n <= MAX_LEAF), "{f:?}");
+        // Every primitive is still in the tree.
+        assert_eq!(f.iter().sum::<usize>(), boxes.len());
     }
 
     /// The ordered visit meets primitives in the order `closest` does when no hit shrinks its

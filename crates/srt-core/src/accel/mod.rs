@@ -23,7 +23,8 @@ pub mod list;
 #[allow(unsafe_code)]
 mod simd;
 
-pub use bvh::Bvh;
+pub use bvh::{Bvh, Nearest, TestCost};
+pub(crate) use simd::{Corners4, Triangles4};
 
 /// What a visitor wants after seeing a primitive.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

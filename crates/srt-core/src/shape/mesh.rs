@@ -195,6 +195,13 @@ impl Meshes {
         self.triangles[tri as usize].map(|i| self.positions[i as usize])
     }
 
+    /// The world-space vertices of triangle `tri` where the store keeps them (for a test of
+    /// several triangles at once).
+    #[inline(always)]
+    pub(crate) fn corners(&self, tri: u32) -> [&Vec3; 3] {
+        self.triangles[tri as usize].map(|i| &self.positions[i as usize])
+    }
+
     /// The nearest hit of triangle `tri` in `(t_min, t_max)`.
     #[inline]
     pub fn intersect(&self, tri: u32, ray: &Ray, t_min: Real, t_max: Real) -> Option<Real> {

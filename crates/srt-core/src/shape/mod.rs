@@ -23,7 +23,7 @@ mod mesh;
 mod oriented_box;
 mod polygon;
 mod sphere;
-mod triangle;
+pub(crate) mod triangle;
 
 pub use cone::Cone;
 pub use mesh::{MeshData, Meshes};

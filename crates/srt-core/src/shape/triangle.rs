@@ -76,6 +76,12 @@ impl Triangle {
         self.p
     }
 
+    /// The world-space vertices where they are kept (for a test of several triangles at once).
+    #[inline(always)]
+    pub(crate) fn corners(&self) -> [&Vec3; 3] {
+        [&self.p[0], &self.p[1], &self.p[2]]
+    }
+
     /// The watertight test: `(t, b0, b1, b2)` for a hit in `(t_min, t_max)`.
     #[inline]
     fn hit(&self, ray: &Ray, t_min: Real, t_max: Real) -> Option<(Real, Real, Real, Real)> {
@@ -118,13 +124,13 @@ impl Triangle {
 /// triangle the query tests, so that a triangle test is only its own arithmetic.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct TriRay {
-    origin: Vec3,
-    kx: usize,
-    ky: usize,
-    kz: usize,
-    sx: Real,
-    sy: Real,
-    sz: Real,
+    pub(crate) origin: Vec3,
+    pub(crate) kx: usize,
+    pub(crate) ky: usize,
+    pub(crate) kz: usize,
+    pub(crate) sx: Real,
+    pub(crate) sy: Real,
+    pub(crate) sz: Real,
 }
 
 impl TriRay {

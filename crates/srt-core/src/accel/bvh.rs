@@ -171,7 +171,8 @@ const MAX_LEAF: usize = 8;
 /// value): 2.0 → 1.5 took 4 % off a primary ray's instructions, 6 % off a shadow ray's and
 /// 4.5 % off a random ray's (balls 3 %), for smaller leaves: 49 → 55 bytes per triangle with
 /// the tree, and about a tenth more build time. 1.0 saved 3 % more but cost 65 bytes per
-/// triangle, over the 64 the tree is allowed.
+/// triangle, over the 64 the tree is allowed. (Measured with triangles costing 1 each; since
+/// they cost [`GROUP_COST`] per group of four, leaves are bigger: 45 bytes per triangle.)
 const TRAVERSAL_COST: Real = 1.5;
 /// What testing four triangles at once costs, in single tests (see [`grouped`]).
 const GROUP_COST: Real = 3.0;

@@ -13,9 +13,10 @@
 //! where they are kept (a mesh's shared vertices, a triangle's own) and computes what the
 //! scalar test computes, operation for operation; IEEE arithmetic rounds each lane as the
 //! scalar code rounds, so the hits and their `t` are the same bits (a test checks it). On the
-//! bunny, 1 thread, it traced 7 % (primary) to 19 % (random) more rays per second than the
-//! scalar test, with SAH leaves of about four triangles, while running 5–10 % more
-//! instructions: the scalar test's early exits mispredict.
+//! bunny, 1 thread, with SAH leaves of about four triangles, it traced 7 % (primary), 19 %
+//! (random) and 29 % (shadow) more rays per second than the scalar test, while running 6–15 %
+//! more instructions: it has no data-dependent branch where the scalar test's early exits have
+//! several (callgrind's branch simulator: 16.5 → 13.5 mispredictions per random ray).
 //!
 //! # Why `f32` never loses a hit
 //!

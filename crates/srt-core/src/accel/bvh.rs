@@ -216,7 +216,7 @@ pub enum TestCost {
     /// positive finite number counts as 1).
     Alone(Real),
     /// Tested four at a time with the other such primitives of its leaf (triangles: see
-    /// `Scene::intersect`), [`GROUP_COST`] single tests per group of four.
+    /// `Scene::intersect`), two single tests per group of four.
     InFours,
 }
 
@@ -375,8 +375,8 @@ impl Bvh {
     }
 
     /// [`Bvh::build`] where testing primitive `i` costs `costs[i]`: the SAH weighs a leaf
-    /// by the sum of its primitives' single-test costs plus [`GROUP_COST`] per (started)
-    /// group of four of its [`TestCost::InFours`] primitives, instead of by its count, so
+    /// by the sum of its primitives' single-test costs plus two per (started) group of four
+    /// of its [`TestCost::InFours`] primitives, instead of by its count, so
     /// dear primitives (polygons, quadrics) end in smaller leaves and triangles in leaves of
     /// about four. All costs `Alone(1.0)` build the very tree [`Bvh::build`] builds. A
     /// primitive beyond the end of `costs` costs `Alone(1.0)`.

@@ -20,7 +20,7 @@
 //! assert_eq!(scene.intersect(&ray, 0.0, Real::INFINITY), Some((0, 2.0)));
 //! ```
 
-use crate::accel::{list, Bvh, Corners4, Nearest, TestCost, Triangles4, Visit};
+use crate::accel::{list, Bvh, Corners4, TestCost, Triangles4, Visit};
 use crate::camera::Camera;
 use crate::light::Light;
 use crate::material::Material;
@@ -404,44 +404,30 @@ impl Scene {
             Some(simd) => self
                 .bvh
                 .closest_by_leaf(ray, t_min, t_max, |leaf, nearest| {
-                    self.closest_in_leaf(simd, leaf, ray, &tri, t_min, nearest)
+                    self.in_fours(
+                        simd,
+                        leaf,
+                        ray,
+                        &tri,
+                        t_min,
+                        nearest,
+                        |nearest| nearest.reach(),
+                        |nearest, i| {
+                            if let Some(t) = self.hit(i, ray, &tri, t_min, nearest.reach()) {
+                                nearest.offer(i, t);
+                            }
+                            Visit::Continue
+                        },
+                        |nearest, i, t| {
+                            nearest.offer(i, t);
+                            Visit::Continue
+                        },
+                    );
                 }),
             None => self.bvh.closest(ray, t_min, t_max, |i, limit| {
                 self.hit(i, ray, &tri, t_min, limit)
             }),
         }
-    }
-
-    /// One leaf of [`Scene::intersect`].
-    #[inline(always)]
-    fn closest_in_leaf(
-        &self,
-        simd: Triangles4,
-        leaf: &[u32],
-        ray: &Ray,
-        tri: &LazyTriRay,
-        t_min: Real,
-        nearest: &mut Nearest,
-    ) {
-        self.in_fours(
-            simd,
-            leaf,
-            ray,
-            tri,
-            t_min,
-            nearest,
-            |nearest| nearest.reach(),
-            |nearest, i| {
-                if let Some(t) = self.hit(i, ray, tri, t_min, nearest.reach()) {
-                    nearest.offer(i, t);
-                }
-                Visit::Continue
-            },
-            |nearest, i, t| {
-                nearest.offer(i, t);
-                Visit::Continue
-            },
-        );
     }
 
     /// Tests the primitives of a BVH leaf in their order, runs of triangles (of meshes and
@@ -535,19 +521,15 @@ impl Scene {
         let mut factor = Vec3::ONE;
         let tri = LazyTriRay::default();
         match self.triangles4 {
-            Some(simd) => self.bvh.visit_ordered_by_leaf(ray, t_min, t_max, |leaf| {
-                self.in_fours(
-                    simd,
-                    leaf,
-                    ray,
-                    &tri,
-                    t_min,
-                    &mut factor,
-                    |_| t_max,
-                    |factor, i| self.pass(i, ray, &tri, t_min, t_max, factor),
-                    |factor, i, _| self.absorb(i, 1, factor),
-                )
-            }),
+            Some(simd) => self.shadow_in_fours(
+                simd,
+                ray,
+                &tri,
+                (t_min, t_max),
+                &mut factor,
+                |factor, i| self.pass(i, ray, &tri, t_min, t_max, factor),
+                |factor, i, _| self.absorb(i, 1, factor),
+            ),
             None => self.bvh.visit_ordered(ray, t_min, t_max, |i| {
                 self.pass(i, ray, &tri, t_min, t_max, &mut factor)
             }),
@@ -577,21 +559,48 @@ impl Scene {
             }
         };
         match self.triangles4 {
-            Some(simd) => self.bvh.visit_ordered_by_leaf(ray, t_min, t_max, |leaf| {
-                self.in_fours(
-                    simd,
-                    leaf,
-                    ray,
-                    &tri,
-                    t_min,
-                    &mut (),
-                    |_| t_max,
-                    |_, i| blocks(i),
-                    |_, _, _| Visit::Stop,
-                )
-            }),
+            Some(simd) => self.shadow_in_fours(
+                simd,
+                ray,
+                &tri,
+                (t_min, t_max),
+                &mut (),
+                |_, i| blocks(i),
+                |_, _, _| Visit::Stop,
+            ),
             None => self.bvh.visit_ordered(ray, t_min, t_max, blocks),
         }
+    }
+
+    /// The walk of a shadow query ([`Scene::transmittance`], [`Scene::occluded`]) where
+    /// triangles are tested four at a time: every leaf the ray reaches in `(t_min, t_max)`,
+    /// nearest first, through [`Scene::in_fours`] with `t_max` as the reach. True when
+    /// stopped.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn shadow_in_fours<S>(
+        &self,
+        simd: Triangles4,
+        ray: &Ray,
+        tri: &LazyTriRay,
+        (t_min, t_max): (Real, Real),
+        state: &mut S,
+        mut alone: impl FnMut(&mut S, u32) -> Visit,
+        mut hit: impl FnMut(&mut S, u32, Real) -> Visit,
+    ) -> bool {
+        self.bvh.visit_ordered_by_leaf(ray, t_min, t_max, |leaf| {
+            self.in_fours(
+                simd,
+                leaf,
+                ray,
+                tri,
+                t_min,
+                state,
+                |_| t_max,
+                &mut alone,
+                &mut hit,
+            )
+        })
     }
 
     /// One primitive of a shadow ray's walk: its crossings first (most primitives the walk

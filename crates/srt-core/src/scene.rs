@@ -724,7 +724,7 @@ mod tests {
         let scene = Scene::new(parts).unwrap();
         assert!(
             scene.bvh_depth() >= 1,
-            "32 spheres need two levels of 4-wide nodes"
+            "32 spheres need two levels of 8-wide nodes"
         );
         assert!(scene.bvh_depth() < scene.bvh_nodes());
         let mut tests = 0;

@@ -2,7 +2,7 @@
 //! random scenes of every shape kind, including coincident shapes (copies) and touching ones
 //! (cubes sharing faces), where the closest hit is a tie that must go to the lowest id; and
 //! with triangle meshes among the shapes (copies of a mesh are coincident triangles), so
-//! the 4-wide nodes, their leaf ranges, the nearest-first walk (closest hit, shadows through
+//! the 8-wide nodes, their leaf ranges, the nearest-first walk (closest hit, shadows through
 //! glass) and the any-hit walk with its early exit (opaque shadows) are all compared.
 
 use proptest::prelude::*;

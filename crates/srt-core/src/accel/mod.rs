@@ -1,4 +1,4 @@
-//! Acceleration structures: a 4-wide binned-SAH [`Bvh`] with f32 child boxes and the plain [`list`] it is tested
+//! Acceleration structures: an 8-wide binned-SAH [`Bvh`] with f32 child boxes and the plain [`list`] it is tested
 //! against. Both are generic over "something with bounds": the caller passes the boxes at
 //! build time and a closure that intersects primitive `i` at query time.
 //!

@@ -1,8 +1,8 @@
-//! The box test of a 4-wide node, the four-triangle test and the traversal stack: the one
+//! The box test of an 8-wide node, the four-triangle test and the traversal stack: the one
 //! module of srt-core with `unsafe` (SIMD loads and stores through `std::arch`, and a stack
-//! whose free slots are left uninitialised, [`Stack`]). [`hit4`] tests the four child boxes
-//! at once in `f32` with SSE on x86_64 (part of that architecture's baseline, so always
-//! present: no detection is needed) and with [`hit4_scalar`] elsewhere. Both compute the same
+//! whose free slots are left uninitialised, [`Stack`]). [`hit_boxes`] tests the eight child boxes
+//! in `f32` with SSE on x86_64, four at a time (part of that architecture's baseline, so
+//! always present: no detection is needed), and with [`hit_boxes_scalar`] elsewhere. Both compute the same
 //! operations in the same order (the SIMD `min`/`max` are `a < b ? a : b` and
 //! `a > b ? a : b`, as the scalar code writes them), so they agree bit for bit; a test checks
 //! it on random boxes and rays.
@@ -110,13 +110,18 @@ const _: () = assert!(WIDEN > 1.0 && WIDEN < 1.0 + 16.0 * f32::EPSILON);
 /// roundings of the slab parameter and two in `e − |e|·SLACK` need under `2·γ(4)`.
 const SLACK: f32 = WIDEN - 1.0;
 
-/// The scalar test of the four child boxes of `n`: bit `s` of the mask is set when the ray
+/// The scalar test of the eight child boxes of `n`: bit `s` of the mask is set when the ray
 /// meets child `s`'s box within `[t_min, t_max]` (already rounded outward to `f32`), and
 /// `enter[s]` is then a lower bound of its exact entry parameter (and at least `t_min`). An
 /// unused slot (a box at +∞) is never reported.
 #[cfg(any(test, not(target_arch = "x86_64")))]
 #[inline]
-pub(crate) fn hit4_scalar(n: &Node, r: &BoxRay, t_min: f32, t_max: f32) -> (u32, [f32; WIDTH]) {
+pub(crate) fn hit_boxes_scalar(
+    n: &Node,
+    r: &BoxRay,
+    t_min: f32,
+    t_max: f32,
+) -> (u32, [f32; WIDTH]) {
     let lo = |a: f32, b: f32| if a < b { a } else { b };
     let hi = |a: f32, b: f32| if a > b { a } else { b };
     let mut mask = 0;
@@ -139,12 +144,23 @@ pub(crate) fn hit4_scalar(n: &Node, r: &BoxRay, t_min: f32, t_max: f32) -> (u32,
     (mask, enter)
 }
 
-/// [`hit4_scalar`], four children at a time with SSE.
+/// [`hit_boxes_scalar`], four children at a time with SSE (two halves of a node).
 #[cfg(target_arch = "x86_64")]
 #[inline]
-pub(crate) fn hit4(n: &Node, r: &BoxRay, t_min: f32, t_max: f32) -> (u32, [f32; WIDTH]) {
-    use std::arch::x86_64::*;
+pub(crate) fn hit_boxes(n: &Node, r: &BoxRay, t_min: f32, t_max: f32) -> (u32, [f32; WIDTH]) {
+    let (m0, e0) = hit_half(n, r, t_min, t_max, 0);
+    let (m1, e1) = hit_half(n, r, t_min, t_max, 4);
     let mut enter = [0.0f32; WIDTH];
+    enter[..4].copy_from_slice(&e0);
+    enter[4..].copy_from_slice(&e1);
+    (m0 | m1 << 4, enter)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn hit_half(n: &Node, r: &BoxRay, t_min: f32, t_max: f32, h: usize) -> (u32, [f32; 4]) {
+    use std::arch::x86_64::*;
+    let mut enter = [0.0f32; 4];
     // SAFETY: SSE is in the x86_64 baseline, so every intrinsic here is available on any
     // x86_64 CPU. Each load reads four f32 from a `[f32; 4]` of the node (`side` and
     // `1 - side` are 0 or 1, `axis` below 3, so the indexing is checked and in bounds), and
@@ -156,8 +172,8 @@ pub(crate) fn hit4(n: &Node, r: &BoxRay, t_min: f32, t_max: f32) -> (u32, [f32; 
         for axis in 0..3 {
             let side = r.near_side[axis];
             let inv = _mm_set1_ps(r.inv[axis]);
-            let entry_plane = _mm_loadu_ps(n.corner[side][axis].as_ptr());
-            let exit_plane = _mm_loadu_ps(n.corner[1 - side][axis].as_ptr());
+            let entry_plane = _mm_loadu_ps(n.corner[side][axis][h..h + 4].as_ptr());
+            let exit_plane = _mm_loadu_ps(n.corner[1 - side][axis][h..h + 4].as_ptr());
             near[axis] = _mm_mul_ps(_mm_sub_ps(entry_plane, _mm_set1_ps(r.o_near[axis])), inv);
             far[axis] = _mm_mul_ps(_mm_sub_ps(exit_plane, _mm_set1_ps(r.o_far[axis])), inv);
         }
@@ -176,11 +192,11 @@ pub(crate) fn hit4(n: &Node, r: &BoxRay, t_min: f32, t_max: f32) -> (u32, [f32; 
     (mask, enter)
 }
 
-/// [`hit4_scalar`] where there is no SIMD path.
+/// [`hit_boxes_scalar`] where there is no SIMD path.
 #[cfg(not(target_arch = "x86_64"))]
 #[inline]
-pub(crate) fn hit4(n: &Node, r: &BoxRay, t_min: f32, t_max: f32) -> (u32, [f32; WIDTH]) {
-    hit4_scalar(n, r, t_min, t_max)
+pub(crate) fn hit_boxes(n: &Node, r: &BoxRay, t_min: f32, t_max: f32) -> (u32, [f32; WIDTH]) {
+    hit_boxes_scalar(n, r, t_min, t_max)
 }
 
 /// Four triangles' corners for [`Triangles4::hit`]: `corners[c][lane]` is corner `c` of the
@@ -383,8 +399,8 @@ mod tests {
             let ray = BoxRay::new(&Ray::new(o, d));
             let t_max = if k % 3 == 0 { f32::INFINITY } else { 12.0 };
             for n in bvh.nodes() {
-                let (m1, e1) = hit4(n, &ray, 0.0, t_max);
-                let (m2, e2) = hit4_scalar(n, &ray, 0.0, t_max);
+                let (m1, e1) = hit_boxes(n, &ray, 0.0, t_max);
+                let (m2, e2) = hit_boxes_scalar(n, &ray, 0.0, t_max);
                 assert_eq!(m1, m2);
                 for s in 0..WIDTH {
                     if m1 & (1 << s) != 0 {
@@ -497,7 +513,7 @@ mod tests {
                 continue;
             };
             let r = BoxRay::new(&Ray::new(o, d));
-            let (mask, enter) = hit4(&node, &r, below(t_min), above(t_max));
+            let (mask, enter) = hit_boxes(&node, &r, below(t_min), above(t_max));
             assert_eq!(mask & !1, 0, "an unused slot was hit by {o:?} {d:?}");
             assert!(
                 mask & 1 == 1,

@@ -36,9 +36,10 @@ pub struct Bvh {
 }
 
 /// Children per node. Eight (two SSE halves per box test) rather than four: on the bunny,
-/// one thread, interleaved rounds, 7 % more primary rays per second, 10 % more random and
-/// 13 % more shadow rays, for 10 % more instructions per ray and 44.6 → 48.5 bytes per
-/// triangle; the same build time.
+/// one thread, 512², interleaved rounds, 7 % more primary rays per second, 10 % more random
+/// and 13 % more shadow rays, for 10 % more instructions per ray and 44.6 → 48.5 bytes per
+/// triangle; the same build time. (At 1024² on two threads, camera rays were about 4 %
+/// slower, random and shadow rays 20–30 % faster: README, Performance.)
 pub(crate) const WIDTH: usize = 8;
 
 /// A child slot with no child: its box is empty and its link is this.

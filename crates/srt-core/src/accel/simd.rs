@@ -156,16 +156,18 @@ pub(crate) fn hit_boxes(n: &Node, r: &BoxRay, t_min: f32, t_max: f32) -> (u32, [
     (m0 | m1 << 4, enter)
 }
 
+/// The SSE test of children `h..h + 4` of `n` (`h` is 0 or 4): the mask of those four (bit
+/// `s` for child `h + s`) and their entries.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn hit_half(n: &Node, r: &BoxRay, t_min: f32, t_max: f32, h: usize) -> (u32, [f32; 4]) {
     use std::arch::x86_64::*;
     let mut enter = [0.0f32; 4];
     // SAFETY: SSE is in the x86_64 baseline, so every intrinsic here is available on any
-    // x86_64 CPU. Each load reads four f32 from a `[f32; 4]` of the node (`side` and
-    // `1 - side` are 0 or 1, `axis` below 3, so the indexing is checked and in bounds), and
-    // the store writes four f32 into `enter`, a `[f32; 4]`; the unaligned forms need no
-    // alignment.
+    // x86_64 CPU. Each load reads four f32 from a four-element slice `[h..h + 4]` of a node's
+    // `[f32; WIDTH]` (`side` and `1 - side` are 0 or 1, `axis` below 3, and the slicing is
+    // checked, so in bounds), and the store writes four f32 into `enter`, a `[f32; 4]`; the
+    // unaligned forms need no alignment.
     let mask = unsafe {
         let mut near = [_mm_setzero_ps(); 3];
         let mut far = [_mm_setzero_ps(); 3];
